@@ -1,0 +1,41 @@
+// Helpers for scalar algebraic constraints C(x, t) = 0 enforced with a multiplier λ:
+// residual rows r_x += λ ∂C/∂x and r_λ += C (formulation.md §5). A constraint supplies
+// a kernel computing C and ∂C/∂x for any scalar type; the tangent (including the
+// geometric part λ ∂²C/∂x²) then follows by automatic differentiation.
+//
+// Local layout: N−1 coordinates followed by the multiplier; unused slots have index -1.
+#pragma once
+#include "core/autodiff.h"
+#include "core/sparse_assembler.h"
+
+namespace slidebeam {
+
+/// Kernel concept: `template <class S> void operator()(const S* x, double t, S& C, S* dC) const`.
+template <int N, class Kernel>
+void rowResidual(const Kernel& k, const int* idx, const Eval& e, double* r) {
+  double x[N], dC[N - 1], C;
+  for (int i = 0; i < N; ++i) x[i] = idx[i] >= 0 ? e.z[idx[i]] : 0.0;
+  k(x, e.t, C, dC);
+  const double lam = x[N - 1];
+  for (int i = 0; i < N - 1; ++i)
+    if (idx[i] >= 0) r[idx[i]] += lam * dC[i];
+  r[idx[N - 1]] += C;
+}
+
+template <int N, class Kernel>
+void rowJacobian(const Kernel& k, const int* idx, const Eval& e, const JacobianCoefficients& c,
+                 BlockId block, SparseAssembler& J) {
+  if (c.k == 0.0) return;
+  double x[N], zero[N] = {0}, Je[N * N];
+  for (int i = 0; i < N; ++i) x[i] = idx[i] >= 0 ? e.z[idx[i]] : 0.0;
+  localJacobian<N>(x, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) {
+    using S = std::remove_cv_t<std::remove_reference_t<decltype(q[0])>>;
+    S C, dC[N - 1];
+    k(q, e.t, C, dC);
+    for (int i = 0; i < N - 1; ++i) r[i] += q[N - 1] * dC[i];
+    r[N - 1] += C;
+  }, Je);
+  J.add(block, Je);
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,85 @@
+#include "constraints/moving_support.h"
+
+#include <cmath>
+
+#include "constraints/constraint_row.h"
+#include "core/drawing.h"
+#include "core/errors.h"
+
+namespace slidebeam {
+
+MovingSupport::MovingSupport(std::string name, SlidingBeam2D& beam, double xi, FrameSpec frame, Options opt,
+                             DofMap& dofs)
+    : Component(std::move(name)), beam_(beam), frame_(std::move(frame)) {
+  const std::string who = "movingSupport '" + this->name() + "'";
+  node_ = beam.nodeAt(xi);
+  if (node_ < 0)
+    throw InputError(who + ": xi=" + std::to_string(xi) + " is not a node of slidingBeam '" + beam.name() + "'");
+  if (opt.axial) rows_.push_back(FrameRowKind::Axial);
+  if (opt.transverse) rows_.push_back(FrameRowKind::Transverse);
+  if (opt.rotation) rows_.push_back(FrameRowKind::Rotation);
+  if (rows_.empty()) throw InputError(who + ": no direction is constrained (axial, transverse and rotation all off)");
+  int k = -1;
+  for (int b = 0; b < beam.numBoundaries(); ++b)
+    if (beam.boundaryNode(b) == node_) k = b;
+  if (opt.supplyRate) {
+    if (k < 0) throw InputError(who + ": supplyRate needs the support at a domain boundary");
+    const double X0 = beam.initialX(k), v = *opt.supplyRate;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.17g - (%.17g)*t", X0, v);
+    char vel[64];
+    std::snprintf(vel, sizeof vel, "%.17g", -v);
+    beam.setBoundaryKinematic(k, std::make_shared<ExpressionFunction>(buf, ParameterSet{}, vel, "0"), who);
+  } else if (opt.axial && k > 0 && k < beam.numDomains()) {
+    beam.setBoundaryFree(k, who);
+  }
+  domain_ = node_ == 0 ? 0 : beam.element(node_ - 1).domain;
+  mult0_ = dofs.addMultipliers(static_cast<int>(rows_.size()), this);
+}
+
+void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
+  pts_.clear();
+  blocks_.clear();
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    pts_.push_back(PointOnFrame::make(beam_, node_, domain_, frame_, dofs.multIndex(mult0_ + static_cast<int>(r))));
+    blocks_.push_back(pattern.addBlock(pts_.back().idx));
+  }
+}
+
+void MovingSupport::addResidual(const Eval& e, double* r) const {
+  for (std::size_t k = 0; k < rows_.size(); ++k)
+    rowResidual<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k]}, pts_[k].idx.data(), e, r);
+}
+
+void MovingSupport::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
+  for (std::size_t k = 0; k < rows_.size(); ++k)
+    rowJacobian<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k]}, pts_[k].idx.data(), e, c, blocks_[k], J);
+}
+
+std::optional<double> MovingSupport::lambda(FrameRowKind row, const Eval& e) const {
+  for (std::size_t k = 0; k < rows_.size(); ++k)
+    if (rows_[k] == row) return e.z[pts_[k].idx[8]];
+  return std::nullopt;
+}
+
+std::string MovingSupport::multiplierLabel(int i) const {
+  static const char* n[3] = {"axial", "transverse", "rotation"};
+  return "movingSupport '" + name() + "' " + n[static_cast<int>(rows_.at(i))] + " multiplier";
+}
+
+void MovingSupport::draw(const Eval& e, Drawing& d) const {
+  double qb[3] = {0, 0, 0};
+  for (int c = 0; c < 3; ++c)
+    if (frame_.body[c] >= 0) qb[c] = e.z[frame_.body[c]];
+  double ox, oy, ang;
+  kernels::framePose(frame_, qb, e.t, ox, oy, ang);
+  // A small triangle under the support point, pointing at it.
+  const double s = 0.02 * std::max(1e-3, beam_.xiEnd() - beam_.xiBegin());
+  const double nx = -std::sin(ang), ny = std::cos(ang), tx = std::cos(ang), ty = std::sin(ang);
+  const int p0 = d.addPoint(ox, oy);
+  const int p1 = d.addPoint(ox - s * nx + s * tx, oy - s * ny + s * ty);
+  const int p2 = d.addPoint(ox - s * nx - s * tx, oy - s * ny - s * ty);
+  d.addCell(Drawing::CellType::Polygon, {p0, p1, p2});
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,47 @@
+// MovingSupport: a support point that holds the material point at a node ξ_k of a
+// SlidingBeam2D axially, transversely and/or in rotation relative to a frame (ground,
+// moving with time, or a rigid-body marker); see point_on_frame.h for the equations.
+//
+// When ξ_k is an interior domain boundary and the axial row is active, X_k becomes an
+// unknown: the support decides which material point sits on it (a spatially fixed
+// section when the frame is fixed, formulation.md §5). A `supplyRate` v0 makes X_k
+// kinematic instead, X_k(t) = X_k(0) − v0 t: material is fed through the support at v0
+// reference length per second (axially moving beams, §7.3).
+#pragma once
+#include <optional>
+
+#include "constraints/point_on_frame.h"
+#include "core/component.h"
+
+namespace slidebeam {
+
+class MovingSupport final : public Component {
+ public:
+  struct Options {
+    bool axial = true, transverse = false, rotation = false;
+    std::optional<double> supplyRate;  ///< [m/s] of reference length
+  };
+  /// `xi` must be a node of `beam` (InputError otherwise); at least one row active.
+  MovingSupport(std::string name, SlidingBeam2D& beam, double xi, FrameSpec frame, Options opt, DofMap& dofs);
+  std::string kind() const override { return "movingSupport"; }
+  void bind(const DofMap& dofs, SparseAssembler& pattern) override;
+  void addResidual(const Eval& e, double* r) const override;
+  void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
+  WorkChannel workChannel() const override { return WorkChannel::Support; }
+  void draw(const Eval& e, Drawing& d) const override;
+  std::string multiplierLabel(int i) const override;
+  /// Multiplier of a row, or nullopt if that row is inactive.
+  std::optional<double> lambda(FrameRowKind row, const Eval& e) const;
+  FrameSpec& frame() { return frame_; }
+
+ private:
+  SlidingBeam2D& beam_;
+  int node_, domain_;
+  FrameSpec frame_;
+  std::vector<FrameRowKind> rows_;
+  MultId mult0_ = -1;
+  std::vector<PointOnFrame> pts_;
+  std::vector<BlockId> blocks_;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,36 @@
+// Nodal coordinate constraints: clamps, pins and prescribed displacements or rotations
+// (formulation.md §5, "nodal coordinate"). The coordinates are eliminated (driven by a
+// time function), not enforced by multipliers: index-3 multipliers oscillate under the
+// trapezoidal rule, while the residual row of an eliminated coordinate is its exact
+// generalized reaction R = r_j (the support force on the model). The equivalent
+// multiplier is λ = −R.
+#pragma once
+#include <vector>
+
+#include "core/component.h"
+
+namespace slidebeam {
+
+class PrescribedCoordinates final : public Component {
+ public:
+  struct Item {
+    CoordId coord;
+    TimeFunctionPtr f;
+    std::string component;  ///< label for sensors ("u1")
+  };
+  PrescribedCoordinates(std::string name, std::vector<Item> items);
+  std::string kind() const override { return "prescribe"; }
+  void prepare(DofMap& dofs) override;
+  void bind(const DofMap& dofs, SparseAssembler&) override;
+  void addResidual(const Eval&, double*) const override {}
+  void addJacobian(const Eval&, const JacobianCoefficients&, SparseAssembler&) const override {}
+  const std::vector<Item>& items() const { return items_; }
+  /// Unified index of item i (valid after bind).
+  int index(int i) const { return idx_.at(i); }
+
+ private:
+  std::vector<Item> items_;
+  std::vector<int> idx_;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,68 @@
+// PrismaticGuide: a straight frictionless guide holding the domain at one end of a
+// SlidingBeam2D (formulation.md §5):
+//
+//  - n·(r_j − o) = 0 at every node j of the guided domain, opening included;
+//  - the opening is a section fixed in the guide frame, d·(r_k − o) = 0, which makes
+//    the opening boundary X_k an unknown;
+//  - optionally β + θ_k − α = 0 at the opening;
+//  - the guide-opening term (P-167): the transverse reaction λ_k at the opening node is
+//    a concentrated force F0 = −λ_k n at a variable boundary, so the X_k row gains
+//    F0·½(J₋ ∂Ũ/∂ξ|₋ + J₊ ∂Ũ/∂ξ|₊) (= −½ λ_k J_out ∂ũ2/∂ξ|out for a guide along e1).
+//    With it the guide's reaction is purely transverse (the paper's default); without
+//    it the guide exerts the workless Eshelby-like axial force ≈ M²/(2EI) of a sleeve
+//    whose edge reaction is normal to the bent beam. See docs/guide-opening.md.
+#pragma once
+#include "constraints/point_on_frame.h"
+#include "core/component.h"
+#include "elements/beam_point.h"
+
+namespace slidebeam {
+
+class PrismaticGuide final : public Component {
+ public:
+  struct Options {
+    bool openingTerm = true;
+    bool fixRotation = false;
+  };
+  /// `domain` must be the first or last domain of a beam with at least two domains
+  /// (InputError otherwise). `frame` gives the opening (origin) and direction (angle),
+  /// the direction pointing out of the guide.
+  PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain, FrameSpec frame, Options opt, DofMap& dofs);
+  std::string kind() const override { return "prismaticGuide"; }
+  void bind(const DofMap& dofs, SparseAssembler& pattern) override;
+  void addResidual(const Eval& e, double* r) const override;
+  void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
+  WorkChannel workChannel() const override { return WorkChannel::Guide; }
+  void draw(const Eval& e, Drawing& d) const override;
+  std::string multiplierLabel(int i) const override;
+
+  /// Reactions for sensors: multiplier of the opening section [N] (axial), of the
+  /// transverse row at the opening node [N], the sum of all transverse multipliers [N],
+  /// and the opening term's generalized force on X_k [N] (0 when switched off).
+  double lambdaAxial(const Eval& e) const { return e.z[axial_.idx[8]]; }
+  double lambdaOpening(const Eval& e) const { return e.z[trans_[openingRow_].idx[8]]; }
+  double normalForce(const Eval& e) const;
+  double openingTermForce(const Eval& e) const;
+  int openingBoundary() const { return k_; }
+  FrameSpec& frame() { return frame_; }
+  const Options& options() const { return opt_; }
+
+ private:
+  /// Local layout of the opening term: BeamPoint (16) then λ_k.
+  static constexpr int NT = BeamPoint::N + 1;
+  SlidingBeam2D& beam_;
+  int domain_, k_, openingNode_, openingRow_ = 0;
+  FrameSpec frame_;
+  Options opt_;
+  std::vector<int> nodes_;
+  MultId mult0_ = -1;
+  std::vector<PointOnFrame> trans_;
+  PointOnFrame axial_, rot_;
+  std::vector<BlockId> transBlocks_;
+  BlockId axialBlock_, rotBlock_, termBlock_;
+  BeamPoint opening_;
+  std::array<int, NT> termIdx_{};
+  double nb_[2] = {0, 1};  ///< guide normal in the beam frame (ground guides)
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,72 @@
+#include "core/dof_map.h"
+
+#include "core/component.h"
+#include "core/errors.h"
+
+namespace slidebeam {
+
+CoordId DofMap::addCoordinates(int n, const Component* owner) {
+  require(!finalized_, "DofMap::addCoordinates after finalize()");
+  const CoordId first = nCoords();
+  int& local = ownedCount_[owner];
+  for (int i = 0; i < n; ++i) coords_.push_back({owner, local++, nullptr, "", -1});
+  return first;
+}
+
+MultId DofMap::addMultipliers(int n, const Component* owner) {
+  require(!finalized_, "DofMap::addMultipliers after finalize()");
+  const MultId first = nMult();
+  for (int i = 0; i < n; ++i) mults_.push_back({owner, i, -1});
+  return first;
+}
+
+void DofMap::drive(CoordId c, TimeFunctionPtr f, const std::string& by) {
+  require(!finalized_, "DofMap::drive after finalize()");
+  require(f != nullptr, "DofMap::drive: null function");
+  Coord& co = coords_.at(c);
+  if (co.driver)
+    throw InputError(by + ": coordinate " + co.owner->coordinateLabel(co.local) +
+                     " is already prescribed by " + co.drivenBy);
+  co.driver = std::move(f);
+  co.drivenBy = by;
+}
+
+void DofMap::finalize() {
+  require(!finalized_, "DofMap::finalize called twice");
+  nFree_ = 0;
+  nDriven_ = 0;
+  for (const Coord& c : coords_) (c.driver ? nDriven_ : nFree_)++;
+  int nextFree = 0, nextDriven = nFree_ + nMult();
+  owner_of_index_.assign(size(), 0);
+  for (CoordId id = 0; id < nCoords(); ++id) {
+    Coord& c = coords_[id];
+    c.index = c.driver ? nextDriven++ : nextFree++;
+    owner_of_index_[c.index] = id;
+    if (c.driver) drivenList_.push_back({c.index, c.driver.get()});
+  }
+  for (MultId m = 0; m < nMult(); ++m) {
+    mults_[m].index = nFree_ + m;
+    owner_of_index_[mults_[m].index] = -m - 1;
+  }
+  finalized_ = true;
+}
+
+std::vector<int> DofMap::rateFromConstraints() const {
+  std::vector<int> r;
+  for (const Coord& c : coords_)
+    if (c.rateFromConstraints && !c.driver) r.push_back(c.index);
+  return r;
+}
+
+std::string DofMap::label(int i) const {
+  if (!finalized_ || i < 0 || i >= size()) return "index " + std::to_string(i);
+  const int o = owner_of_index_[i];
+  if (o >= 0) {
+    const Coord& c = coords_[o];
+    return c.owner ? c.owner->coordinateLabel(c.local) : "coordinate " + std::to_string(o);
+  }
+  const Mult& m = mults_[-o - 1];
+  return m.owner ? m.owner->multiplierLabel(m.local) : "multiplier " + std::to_string(-o - 1);
+}
+
+}  // namespace slidebeam

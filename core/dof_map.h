@@ -1,0 +1,93 @@
+// Numbering of the generalized coordinates Q and the Lagrange multipliers λ.
+//
+// Objects create coordinates while a model is built and receive stable ids. A
+// coordinate is either free (an unknown) or driven (eliminated: its value, rate and
+// acceleration come from a TimeFunction; formulation.md §4, "a boundary that is
+// prescribed is not an unknown"). After finalize() every coordinate and multiplier has
+// a *unified index* into the state vectors, laid out as
+//
+//     [ free Q (nFree) | λ (nMult) | driven Q (nDriven) ]
+//
+// so the Newton unknowns are the leading nFree + nMult entries, and the rows of the
+// driven coordinates hold their generalized reaction forces.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/time_function.h"
+
+namespace slidebeam {
+
+class Component;
+using CoordId = int;
+using MultId = int;
+
+class DofMap {
+ public:
+  /// Adds `n` coordinates owned by `owner`; returns the id of the first (ids are
+  /// consecutive). The owner's local numbering (for coordinateLabel) continues across calls.
+  CoordId addCoordinates(int n, const Component* owner);
+  /// Adds `n` multipliers owned by `owner`; returns the id of the first.
+  MultId addMultipliers(int n, const Component* owner);
+  /// Eliminates coordinate `c`: it follows `f`. Throws InputError when `c` is already
+  /// driven (two prescriptions of one coordinate). `by` names the prescribing object.
+  void drive(CoordId c, TimeFunctionPtr f, const std::string& by);
+  bool isDriven(CoordId c) const { return coords_.at(c).driver != nullptr; }
+  /// Marks a free coordinate whose initial rate is not given but follows from the
+  /// velocity constraints (e.g. a free domain boundary X_k).
+  void setRateFromConstraints(CoordId c) { coords_.at(c).rateFromConstraints = true; }
+  /// Unified indices of the coordinates so marked (after finalize).
+  std::vector<int> rateFromConstraints() const;
+
+  /// Assigns unified indices. Free coordinates keep their creation order.
+  void finalize();
+  bool finalized() const { return finalized_; }
+
+  int nFree() const { return nFree_; }
+  int nMult() const { return static_cast<int>(mults_.size()); }
+  int nDriven() const { return nDriven_; }
+  int nCoords() const { return static_cast<int>(coords_.size()); }
+  /// Size of the Newton system, nFree + nMult.
+  int nUnknowns() const { return nFree_ + nMult(); }
+  /// Length of the unified state vectors.
+  int size() const { return nCoords() + nMult(); }
+
+  int index(CoordId c) const { return coords_.at(c).index; }
+  int multIndex(MultId m) const { return mults_.at(m).index; }
+  bool isMultiplierIndex(int i) const { return i >= nFree_ && i < nFree_ + nMult(); }
+
+  /// Driven coordinates: unified index and function, for the solvers to update.
+  struct Driven {
+    int index;
+    const TimeFunction* f;
+  };
+  const std::vector<Driven>& driven() const { return drivenList_; }
+
+  /// Human-readable name of the quantity at unified index `i` ("beam 'b' node 3 u2").
+  std::string label(int i) const;
+
+ private:
+  struct Coord {
+    const Component* owner;
+    int local;
+    TimeFunctionPtr driver;
+    std::string drivenBy;
+    int index = -1;
+    bool rateFromConstraints = false;
+  };
+  struct Mult {
+    const Component* owner;
+    int local;
+    int index = -1;
+  };
+  std::vector<Coord> coords_;
+  std::vector<Mult> mults_;
+  std::vector<Driven> drivenList_;
+  std::vector<int> owner_of_index_;
+  std::map<const Component*, int> ownedCount_;  // local numbering continues across calls  // unified index -> coord id (>=0) or -(mult id)-1
+  int nFree_ = 0, nDriven_ = 0;
+  bool finalized_ = false;
+};
+
+}  // namespace slidebeam

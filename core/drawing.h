@@ -1,0 +1,46 @@
+// A neutral buffer of geometry and data for visualisation. Components fill it; the VTK
+// writer (the only translation unit that includes VTK) turns it into a .vtu frame.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace slidebeam {
+
+class Drawing {
+ public:
+  enum class CellType { Vertex = 1, Line = 3, PolyLine = 4, Polygon = 7 };
+  struct Array {
+    int components = 1;
+    std::vector<double> data;
+  };
+
+  /// Adds a point at (x, y) [m] in the global frame; returns its index.
+  int addPoint(double x, double y);
+  /// Adds a cell on existing points; returns its index.
+  int addCell(CellType type, std::vector<int> points);
+  /// Sets a point-data value (all arrays default to 0 where not set).
+  void setPoint(const std::string& array, int point, std::initializer_list<double> v);
+  void setCell(const std::string& array, int cell, std::initializer_list<double> v);
+
+  int numPoints() const { return static_cast<int>(x_.size()); }
+  int numCells() const { return static_cast<int>(cellType_.size()); }
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  const std::vector<CellType>& cellTypes() const { return cellType_; }
+  const std::vector<std::vector<int>>& cells() const { return cells_; }
+  /// Arrays padded with zeros to the current point/cell counts.
+  std::map<std::string, Array> pointArrays() const { return padded(pointData_, numPoints()); }
+  std::map<std::string, Array> cellArrays() const { return padded(cellData_, numCells()); }
+
+ private:
+  static void set(std::map<std::string, Array>& m, const std::string& name, int i,
+                  std::initializer_list<double> v);
+  static std::map<std::string, Array> padded(const std::map<std::string, Array>& m, int n);
+  std::vector<double> x_, y_;
+  std::vector<CellType> cellType_;
+  std::vector<std::vector<int>> cells_;
+  std::map<std::string, Array> pointData_, cellData_;
+};
+
+}  // namespace slidebeam

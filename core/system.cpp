@@ -1,0 +1,77 @@
+#include "core/system.h"
+
+#include "core/errors.h"
+
+namespace slidebeam {
+
+void System::addComponent(std::unique_ptr<Component> c) {
+  require(!finalized(), "System::add after finalize()");
+  require(c != nullptr, "System::add: null component");
+  if (find(c->name()))
+    throw InputError(c->kind() + " '" + c->name() + "': the name is already used by another object");
+  components_.push_back(std::move(c));
+}
+
+Component* System::find(const std::string& name) const {
+  for (const auto& c : components_)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+void System::finalize() {
+  for (auto& c : components_) c->prepare(dofs_);
+  dofs_.finalize();
+  assembler_ = SparseAssembler(dofs_.nUnknowns());
+  for (auto& c : components_) c->bind(dofs_, assembler_);
+  assembler_.finalize();
+}
+
+State System::makeState(double t) const {
+  require(finalized(), "System::makeState before finalize()");
+  State s(size());
+  s.t = t;
+  for (const auto& c : components_) c->initialize(s);
+  applyDriven(s);
+  return s;
+}
+
+void System::applyDriven(State& s) const {
+  for (const auto& d : dofs_.driven()) {
+    const TimeValue v = d.f->eval(s.t);
+    s.z[d.index] = v.p;
+    s.zd[d.index] = v.v;
+    s.zdd[d.index] = v.a;
+  }
+}
+
+void System::residual(const Eval& e, Eigen::VectorXd& r) const {
+  r.setZero(size());
+  for (const auto& c : components_) c->addResidual(e, r.data());
+}
+
+void System::channelResidual(const Eval& e, WorkChannel ch, Eigen::VectorXd& r) const {
+  r.setZero(size());
+  for (const auto& c : components_)
+    if (c->workChannel() == ch) c->addResidual(e, r.data());
+}
+
+void System::jacobian(const Eval& e, const JacobianCoefficients& c) {
+  assembler_.setZero();
+  for (const auto& comp : components_) comp->addJacobian(e, c, assembler_);
+}
+
+void System::checkState(const Eval& e) const {
+  for (const auto& c : components_) c->checkState(e);
+}
+
+ElementEnergy System::energy(const Eval& e) const {
+  ElementEnergy t;
+  for (const auto& c : components_) {
+    const ElementEnergy x = c->energy(e);
+    t.kinetic += x.kinetic;
+    t.strain += x.strain;
+  }
+  return t;
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,68 @@
+// The multibody system: owns the components and the coordinate numbering, and
+// evaluates the residual and the iteration matrix that the solvers need. It knows
+// nothing about beams; the solvers know nothing else.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/component.h"
+#include "core/dof_map.h"
+#include "core/sparse_assembler.h"
+#include "core/state.h"
+
+namespace slidebeam {
+
+class System {
+ public:
+  System() = default;
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  DofMap& dofs() { return dofs_; }
+  const DofMap& dofs() const { return dofs_; }
+
+  /// Registers a component; names must be unique (InputError otherwise).
+  /// Returns a reference valid for the lifetime of the System.
+  template <class T>
+  T& add(std::unique_ptr<T> c) {
+    T& ref = *c;
+    addComponent(std::move(c));
+    return ref;
+  }
+  /// Component by name, or nullptr.
+  Component* find(const std::string& name) const;
+  const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
+
+  /// Numbers the coordinates, binds every component and builds the matrix pattern.
+  void finalize();
+  bool finalized() const { return dofs_.finalized(); }
+  int nUnknowns() const { return dofs_.nUnknowns(); }
+  int size() const { return dofs_.size(); }
+
+  /// A zero state of the right size at time t.
+  State makeState(double t = 0) const;
+  /// Sets value, rate and acceleration of every driven coordinate at s.t.
+  void applyDriven(State& s) const;
+
+  /// r = residual over all unified rows (driven rows hold reaction forces).
+  void residual(const Eval& e, Eigen::VectorXd& r) const;
+  /// Residual of the components in one work channel only.
+  void channelResidual(const Eval& e, WorkChannel ch, Eigen::VectorXd& r) const;
+  /// Assembles the iteration matrix into matrix() (pattern fixed at finalize()).
+  void jacobian(const Eval& e, const JacobianCoefficients& c);
+  const CscMatrix& matrix() const { return assembler_.matrix(); }
+  /// Throws NumericalError if any component reports an invalid state.
+  void checkState(const Eval& e) const;
+  /// Total kinetic and strain energy [J].
+  ElementEnergy energy(const Eval& e) const;
+
+ private:
+  void addComponent(std::unique_ptr<Component> c);
+  DofMap dofs_;
+  std::vector<std::unique_ptr<Component>> components_;
+  SparseAssembler assembler_;
+};
+
+}  // namespace slidebeam

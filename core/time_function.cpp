@@ -1,0 +1,83 @@
+#include "core/time_function.h"
+
+#include <cmath>
+#include <functional>
+
+#include "core/errors.h"
+
+namespace slidebeam {
+
+ExpressionFunction::ExpressionFunction(const std::string& position, const ParameterSet& params,
+                                       const std::string& velocity, const std::string& acceleration)
+    : p_(position, params, {"t"}) {
+  if (!velocity.empty()) v_ = std::make_unique<Expression>(velocity, params, std::vector<std::string>{"t"});
+  if (!acceleration.empty())
+    a_ = std::make_unique<Expression>(acceleration, params, std::vector<std::string>{"t"});
+}
+
+TimeValue ExpressionFunction::eval(double t) const {
+  TimeValue r;
+  r.p = p_.at(t);
+  if (!p_.uses(0)) return r;  // constant in time
+  if (v_ && a_) {
+    r.v = v_->at(t);
+    r.a = a_->at(t);
+    return r;
+  }
+  const double h = 1e-3 * std::max(1.0, std::abs(t));
+  const double fm2 = p_.at(t - 2 * h), fm1 = p_.at(t - h), fp1 = p_.at(t + h), fp2 = p_.at(t + 2 * h);
+  r.v = v_ ? v_->at(t) : (fm2 - 8 * fm1 + 8 * fp1 - fp2) / (12 * h);
+  r.a = a_ ? a_->at(t) : (-fm2 + 16 * fm1 - 30 * r.p + 16 * fp1 - fp2) / (12 * h * h);
+  return r;
+}
+
+namespace {
+
+// Adaptive Simpson on [a,b] for a smooth-by-pieces integrand; tolerance absolute.
+double simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm,
+               double fb, double whole, double tol, int depth) {
+  const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
+  const double flm = f(lm), frm = f(rm);
+  const double left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
+  const double diff = left + right - whole;
+  if (depth <= 0 || std::abs(diff) <= 15 * tol) return left + right + diff / 15;
+  return simpson(f, a, m, fa, flm, fm, left, tol / 2, depth - 1) +
+         simpson(f, m, b, fm, frm, fb, right, tol / 2, depth - 1);
+}
+
+double integrate(const std::function<double(double)>& f, double a, double b) {
+  if (a == b) return 0.0;
+  const double fa = f(a), fb = f(b), fm = f(0.5 * (a + b));
+  const double whole = (b - a) / 6 * (fa + 4 * fm + fb);
+  return simpson(f, a, b, fa, fm, fb, whole, 1e-13, 40);
+}
+
+}  // namespace
+
+IntegratedAcceleration::IntegratedAcceleration(const std::string& acceleration,
+                                               const ParameterSet& params, double t0, double p0,
+                                               double v0)
+    : a_(acceleration, params, {"t"}), t0_(t0), p0_(p0), v0_(v0), tc_(t0), pc_(p0), vc_(v0) {}
+
+TimeValue IntegratedAcceleration::eval(double t) const {
+  if (t < tc_) { tc_ = t0_; pc_ = p0_; vc_ = v0_; }  // restart from the initial state
+  const double a0 = tc_;
+  auto acc = [this](double s) { return a_.at(s); };
+  const double dv = integrate(acc, a0, t);
+  const double dp = integrate([&](double s) { return (t - s) * a_.at(s); }, a0, t);
+  pc_ = pc_ + vc_ * (t - a0) + dp;
+  vc_ = vc_ + dv;
+  tc_ = t;
+  return {pc_, vc_, a_.at(t)};
+}
+
+TimeFunctionPtr makeTimeFunction(const std::string& value, const std::string& velocity,
+                                 const std::string& acceleration, const ParameterSet& params,
+                                 double t0, double p0, double v0) {
+  require(!value.empty() || !acceleration.empty(),
+          "makeTimeFunction: need a value or an acceleration");
+  if (!value.empty()) return std::make_shared<ExpressionFunction>(value, params, velocity, acceleration);
+  return std::make_shared<IntegratedAcceleration>(acceleration, params, t0, p0, v0);
+}
+
+}  // namespace slidebeam

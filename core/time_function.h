@@ -1,0 +1,75 @@
+// Functions of time with their first two derivatives, used for prescribed motion,
+// kinematic domain boundaries and load scaling.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "core/expression.h"
+
+namespace slidebeam {
+
+/// Value [unit], rate [unit/s] and acceleration [unit/s^2] of a function of time.
+struct TimeValue {
+  double p = 0, v = 0, a = 0;
+};
+
+class TimeFunction {
+ public:
+  virtual ~TimeFunction() = default;
+  /// Evaluates at time `t` [s]. Throws InputError if the result is not finite.
+  virtual TimeValue eval(double t) const = 0;
+  double operator()(double t) const { return eval(t).p; }
+};
+
+using TimeFunctionPtr = std::shared_ptr<const TimeFunction>;
+
+/// p(t) = c.
+class ConstantFunction final : public TimeFunction {
+ public:
+  explicit ConstantFunction(double c) : c_(c) {}
+  TimeValue eval(double) const override { return {c_, 0, 0}; }
+
+ private:
+  double c_;
+};
+
+/// p(t) given as an expression of `t`. Derivatives come from explicit `velocity` and
+/// `acceleration` expressions when given, otherwise from 5-point central differences
+/// with step 1e-3·max(1,|t|) (4th order: exact to ~1e-10 for smooth motions; at a kink
+/// the difference returns the mean of the one-sided values, so give derivatives
+/// explicitly for non-smooth motions).
+class ExpressionFunction final : public TimeFunction {
+ public:
+  ExpressionFunction(const std::string& position, const ParameterSet& params,
+                     const std::string& velocity = "", const std::string& acceleration = "");
+  TimeValue eval(double t) const override;
+
+ private:
+  Expression p_;
+  std::unique_ptr<Expression> v_, a_;
+};
+
+/// p(t) defined by its acceleration a(t) (an expression of `t`), with p(t0) = p0 and
+/// v(t0) = v0: v(t) = v0 + ∫a, p(t) = p0 + v0 (t-t0) + ∫(t-τ) a(τ) dτ (Cauchy's formula).
+/// Integrated incrementally from the last evaluation with adaptive Simpson quadrature
+/// (tolerance 1e-13), so a piecewise-polynomial acceleration is integrated to round-off.
+class IntegratedAcceleration final : public TimeFunction {
+ public:
+  IntegratedAcceleration(const std::string& acceleration, const ParameterSet& params, double t0,
+                         double p0, double v0);
+  TimeValue eval(double t) const override;
+
+ private:
+  Expression a_;
+  double t0_, p0_, v0_;
+  mutable double tc_, pc_, vc_;  // cached state at the last evaluation time
+};
+
+/// Builds the function that a scene asks for: `value` (position) with optional explicit
+/// derivatives, or `acceleration` with initial value and rate. Exactly one of `value`
+/// and `acceleration` must be non-empty (PreconditionError otherwise).
+TimeFunctionPtr makeTimeFunction(const std::string& value, const std::string& velocity,
+                                 const std::string& acceleration, const ParameterSet& params,
+                                 double t0, double p0, double v0);
+
+}  // namespace slidebeam

@@ -1,0 +1,147 @@
+#include "elements/beam2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/drawing.h"
+#include "core/errors.h"
+#include "core/state.h"
+#include "elements/beam_kernels.h"
+
+namespace slidebeam {
+
+Beam2D::Beam2D(std::string name, const BeamSection& section)
+    : Component(std::move(name)), section_(section) {}
+
+void Beam2D::createNodes(DofMap& dofs, const std::vector<double>& xi) {
+  require(nodes_.empty(), "Beam2D::createNodes called twice");
+  require(xi.size() >= 2, "Beam2D: need at least two nodes");
+  for (std::size_t i = 0; i < xi.size(); ++i) {
+    require(i == 0 || xi[i] > xi[i - 1], "Beam2D: node coordinates must increase");
+    nodes_.push_back({xi[i], dofs.addCoordinates(3, this)});
+  }
+}
+
+void Beam2D::bindNodes(const DofMap& dofs) {
+  nodeIdx_.resize(3 * nodes_.size());
+  for (std::size_t n = 0; n < nodes_.size(); ++n)
+    for (int c = 0; c < 3; ++c) nodeIdx_[3 * n + c] = dofs.index(nodes_[n].coord + c);
+}
+
+int Beam2D::nodeAt(double xi) const {
+  const double tol = 1e-9 * std::max(1.0, xiEnd() - xiBegin());
+  auto it = std::lower_bound(nodes_.begin(), nodes_.end(), xi - tol,
+                             [](const Node& n, double x) { return n.xi < x; });
+  if (it != nodes_.end() && std::abs(it->xi - xi) <= tol) return static_cast<int>(it - nodes_.begin());
+  return -1;
+}
+
+int Beam2D::elementAt(double xi) const {
+  require(xi >= xiBegin() - 1e-12 && xi <= xiEnd() + 1e-12, "Beam2D::elementAt: xi outside the beam");
+  auto it = std::upper_bound(nodes_.begin(), nodes_.end(), xi,
+                             [](double x, const Node& n) { return x < n.xi; });
+  int n = static_cast<int>(it - nodes_.begin()) - 1;  // last node with ξ_n <= xi
+  n = std::clamp(n, 0, numNodes() - 2);
+  // Nodes and elements are both ordered along ξ, so element n joins nodes n and n+1.
+  return n;
+}
+
+Beam2D::Field Beam2D::field(double xi, const Eval& e) const {
+  const int el = elementAt(xi);
+  const Element& E = elements_[el];
+  const double s = (xi - nodes_[E.a].xi) / E.h;
+  double q[6];
+  gather(el, e.z, q);
+  Field f;
+  f.u1 = (1 - s) * q[0] + s * q[3];
+  f.u2 = (1 - s) * q[1] + s * q[4];
+  f.theta = (1 - s) * q[2] + s * q[5];
+  f.X = materialCoordinate(xi, e);
+  const auto p = position(xi, f.u1, f.u2, e);
+  f.x = p[0];
+  f.y = p[1];
+  return f;
+}
+
+double Beam2D::jacobianOf(int e, const Eval& ev) const {
+  const Stretch st = stretch(e);
+  if (st.ia < 0) return 1.0;
+  return st.l0 / (ev.z[st.ia] - ev.z[st.ib]);
+}
+
+std::array<double, 3> Beam2D::sectionForces(int e, const Eval& ev) const {
+  double q[6], out[3];
+  gather(e, ev.z, q);
+  const double beta = elementAngle(e);
+  kernels::sectionForces(section_, elements_[e].h, beta, std::cos(beta), std::sin(beta), q,
+                         jacobianOf(e, ev), out);
+  return {out[0], out[1], out[2]};
+}
+
+void Beam2D::addInitialField(int domain, int comp, std::shared_ptr<Expression> value,
+                             std::shared_ptr<Expression> rate) {
+  require(comp >= 0 && comp < 3, "Beam2D::addInitialField: component must be 0, 1 or 2");
+  initial_.push_back({domain, comp, std::move(value), std::move(rate)});
+}
+
+void Beam2D::initialize(State& s) const {
+  for (const InitialField& f : initial_) {
+    for (const Element& el : elements_) {
+      if (f.domain >= 0 && el.domain != f.domain) continue;
+      for (int n : {el.a, el.b}) {
+        const int i = index(n, f.comp);
+        if (f.value) s.z[i] = f.value->at(nodes_[n].xi);
+        if (f.rate) s.zd[i] = f.rate->at(nodes_[n].xi);
+      }
+    }
+  }
+}
+
+std::string Beam2D::coordinateLabel(int i) const {
+  static const char* names[3] = {"u1", "u2", "theta"};
+  const int n = i / 3;
+  std::ostringstream os;
+  os << kind() << " '" << name() << "' node " << n;
+  if (n < numNodes()) os << " (xi=" << nodes_[n].xi << ")";
+  os << " " << names[i % 3];
+  return os.str();
+}
+
+void Beam2D::draw(const Eval& e, Drawing& d) const {
+  std::vector<int> pt(nodes_.size());
+  std::vector<std::array<double, 3>> force(nodes_.size(), {0, 0, 0});
+  std::vector<int> count(nodes_.size(), 0);
+  for (int el = 0; el < numElements(); ++el) {
+    const auto f = sectionForces(el, e);
+    for (int n : {elements_[el].a, elements_[el].b}) {
+      for (int k = 0; k < 3; ++k) force[n][k] += f[k];
+      ++count[n];
+    }
+  }
+  for (int n = 0; n < numNodes(); ++n) {
+    const double u1 = e.z[index(n, 0)], u2 = e.z[index(n, 1)], th = e.z[index(n, 2)];
+    const auto p = position(nodes_[n].xi, u1, u2, e);
+    const auto ug = toGlobal(u1, u2);
+    pt[n] = d.addPoint(p[0], p[1]);
+    d.setPoint("displacement", pt[n], {ug[0], ug[1], 0.0});
+    d.setPoint("rotation", pt[n], {th});
+    d.setPoint("X", pt[n], {materialCoordinate(nodes_[n].xi, e)});
+    d.setPoint("xi", pt[n], {nodes_[n].xi});
+    const double c = std::max(1, count[n]);
+    d.setPoint("N", pt[n], {force[n][0] / c});
+    d.setPoint("Q", pt[n], {force[n][1] / c});
+    d.setPoint("M", pt[n], {force[n][2] / c});
+  }
+  for (int el = 0; el < numElements(); ++el) {
+    const int cell = d.addCell(Drawing::CellType::Line, {pt[elements_[el].a], pt[elements_[el].b]});
+    const auto f = sectionForces(el, e);
+    d.setCell("N", cell, {f[0]});
+    d.setCell("Q", cell, {f[1]});
+    d.setCell("M", cell, {f[2]});
+    d.setCell("domain", cell, {static_cast<double>(elements_[el].domain)});
+    drawCellData(el, cell, d);
+  }
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,211 @@
+#include "elements/sliding_beam2d.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/autodiff.h"
+#include "core/drawing.h"
+#include "core/errors.h"
+#include "core/state.h"
+
+namespace slidebeam {
+
+SlidingBeam2D::SlidingBeam2D(std::string name, const BeamSection& section,
+                             const std::vector<DomainSpec>& specs, std::optional<double> endX0,
+                             double originX, double originY, double angle, DofMap& dofs)
+    : Beam2D(std::move(name), section), ox_(originX), oy_(originY), cb_(std::cos(angle)), sb_(std::sin(angle)) {
+  const std::string who = "slidingBeam '" + this->name() + "'";
+  if (specs.empty()) throw InputError(who + ": needs at least one domain");
+  irho_[0] = irho_[1] = section.rhoA;
+  irho_[2] = section.rhoI;
+  std::vector<double> xi{0.0};
+  double x = 0;
+  for (const DomainSpec& d : specs) {
+    if (!(d.length > 0) || !std::isfinite(d.length))
+      throw InputError(who + ": domain '" + d.name + "' length must be positive");
+    if (d.elements < 1) throw InputError(who + ": domain '" + d.name + "' needs at least one element");
+    Domain dom{d.name, x, x + d.length, static_cast<int>(consts_.size()), d.elements};
+    for (int e = 0; e < d.elements; ++e) {
+      const double xa = x + d.length * e / d.elements;
+      const double xb = (e + 1 == d.elements) ? x + d.length : x + d.length * (e + 1) / d.elements;
+      xi.push_back(xb);
+      consts_.push_back(SlidingElementConstants::make(xa, xb, dom.xi0, dom.xi1));
+    }
+    x += d.length;
+    X0_.push_back(d.X0 ? *d.X0 : dom.xi0);
+    domains_.push_back(dom);
+  }
+  X0_.push_back(endX0 ? *endX0 : x);
+  for (std::size_t k = 1; k < X0_.size(); ++k)
+    if (!(X0_[k] > X0_[k - 1]))
+      throw InputError(who + ": initial boundary values X0 must increase (domain '" +
+                       domains_[k - 1].name + "' would have non-positive material length)");
+  createNodes(dofs, xi);
+  for (int d = 0, e = 0; d < numDomains(); ++d)
+    for (int k = 0; k < domains_[d].numElements; ++k, ++e) elements_.push_back({e, e + 1, consts_[e].h, d});
+  boundary0_ = dofs.addCoordinates(numBoundaries(), this);
+  mode_.assign(numBoundaries(), BoundaryMode::Fixed);
+  kinematic_.assign(numBoundaries(), nullptr);
+  claimedBy_.assign(numBoundaries(), "");
+  Xd0_.assign(numBoundaries(), std::nullopt);
+}
+
+int SlidingBeam2D::domainIndex(const std::string& n) const {
+  for (int i = 0; i < numDomains(); ++i)
+    if (domains_[i].name == n) return i;
+  return -1;
+}
+
+std::string SlidingBeam2D::boundaryName(int k) const {
+  if (k < numDomains()) return domains_[k].name + ".start";
+  return domains_.back().name + ".end";
+}
+
+void SlidingBeam2D::setBoundaryKinematic(int k, TimeFunctionPtr p, const std::string& by) {
+  require(k >= 0 && k < numBoundaries(), "setBoundaryKinematic: bad boundary");
+  if (mode_[k] != BoundaryMode::Fixed)
+    throw InputError(by + ": boundary " + boundaryName(k) + " of slidingBeam '" + name() +
+                     "' is already determined by " + claimedBy_[k]);
+  mode_[k] = BoundaryMode::Kinematic;
+  kinematic_[k] = std::move(p);
+  claimedBy_[k] = by;
+}
+
+void SlidingBeam2D::setBoundaryFree(int k, const std::string& by) {
+  require(k >= 0 && k < numBoundaries(), "setBoundaryFree: bad boundary");
+  if (k == 0 || k == numDomains())
+    throw InputError(by + ": boundary " + boundaryName(k) + " is an outer boundary of slidingBeam '" +
+                     name() + "'; an outer boundary must be a fixed material point or kinematically "
+                     "prescribed, it cannot depend on the deformation (formulation.md §4)");
+  if (mode_[k] != BoundaryMode::Fixed)
+    throw InputError(by + ": boundary " + boundaryName(k) + " of slidingBeam '" + name() +
+                     "' is already determined by " + claimedBy_[k]);
+  mode_[k] = BoundaryMode::Free;
+  claimedBy_[k] = by;
+}
+
+void SlidingBeam2D::prepare(DofMap& dofs) {
+  for (int k = 0; k < numBoundaries(); ++k) {
+    const std::string by = "slidingBeam '" + name() + "' boundary " + boundaryName(k);
+    if (mode_[k] == BoundaryMode::Fixed) dofs.drive(boundaryCoord(k), std::make_shared<ConstantFunction>(X0_[k]), by);
+    if (mode_[k] == BoundaryMode::Kinematic) dofs.drive(boundaryCoord(k), kinematic_[k], claimedBy_[k]);
+    if (mode_[k] == BoundaryMode::Free && !Xd0_[k]) dofs.setRateFromConstraints(boundaryCoord(k));
+  }
+}
+
+void SlidingBeam2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
+  bindNodes(dofs);
+  boundaryIdx_.resize(numBoundaries());
+  for (int k = 0; k < numBoundaries(); ++k) boundaryIdx_[k] = dofs.index(boundaryCoord(k));
+  elemIdx_.resize(numElements());
+  blocks_.resize(numElements());
+  for (int e = 0; e < numElements(); ++e) {
+    const Element& el = elements_[e];
+    auto& ix = elemIdx_[e];
+    for (int c = 0; c < 3; ++c) {
+      ix[c] = index(el.a, c);
+      ix[3 + c] = index(el.b, c);
+    }
+    ix[6] = boundaryIdx_[el.domain + 1];
+    ix[7] = boundaryIdx_[el.domain];
+    blocks_[e] = pattern.addBlock(ix);
+  }
+}
+
+void SlidingBeam2D::initialize(State& s) const {
+  for (int k = 0; k < numBoundaries(); ++k) {
+    s.z[boundaryIdx_[k]] = X0_[k];
+    if (Xd0_[k]) s.zd[boundaryIdx_[k]] = *Xd0_[k];
+  }
+  Beam2D::initialize(s);
+}
+
+void SlidingBeam2D::addResidual(const Eval& ev, double* r) const {
+  double Q[8], Qd[8], Qdd[8];
+  for (int e = 0; e < numElements(); ++e) {
+    gather8(e, ev.z, Q);
+    gather8(e, ev.zd, Qd);
+    gather8(e, ev.zdd, Qdd);
+    double re[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
+    const auto& ix = elemIdx_[e];
+    for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
+  }
+}
+
+void SlidingBeam2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {
+  double Q[8], Qd[8], Qdd[8], Je[64];
+  for (int e = 0; e < numElements(); ++e) {
+    gather8(e, ev.z, Q);
+    gather8(e, ev.zd, Qd);
+    gather8(e, ev.zdd, Qdd);
+    const auto& E = consts_[e];
+    localJacobian<8>(Q, Qd, Qdd, c, [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
+      kernels::slidingResidual(E, section_, irho_, q, qd, qdd, r, omit_);
+    }, Je);
+    J.add(blocks_[e], Je);
+  }
+}
+
+ElementEnergy SlidingBeam2D::energy(const Eval& ev) const {
+  ElementEnergy t;
+  double Q[8], Qd[8];
+  for (int e = 0; e < numElements(); ++e) {
+    gather8(e, ev.z, Q);
+    gather8(e, ev.zd, Qd);
+    t.kinetic += kernels::slidingKinetic(consts_[e], irho_, Q, Qd);
+    double f[6], W, lW;
+    kernels::internalForces(section_, consts_[e].h, 0.0, 1.0, 0.0, Q, consts_[e].l0 / (Q[6] - Q[7]), f, W, lW);
+    t.strain += W;
+  }
+  return t;
+}
+
+void SlidingBeam2D::checkState(const Eval& ev) const {
+  for (int i = 0; i < numDomains(); ++i) {
+    const double l = domainLength(i, ev), l0 = domains_[i].xi1 - domains_[i].xi0;
+    if (!(l > collapseRatio_ * l0)) {
+      std::ostringstream os;
+      os << "slidingBeam '" << name() << "': domain '" << domains_[i].name << "' "
+         << (l <= 0 ? "inverted" : "collapsed") << ": material length " << l << " m is below "
+         << collapseRatio_ << " of its reference length " << l0
+         << " m; the stretched-coordinate map is singular (formulation.md §7, known limit)";
+      throw NumericalError(os.str(), ev.t);
+    }
+  }
+}
+
+std::string SlidingBeam2D::coordinateLabel(int i) const {
+  if (i < 3 * numNodes()) return Beam2D::coordinateLabel(i);
+  const int k = i - 3 * numNodes();
+  return "slidingBeam '" + name() + "' boundary X_" + std::to_string(k + 1) + " (" + boundaryName(k) + ")";
+}
+
+double SlidingBeam2D::materialCoordinate(double xi, const Eval& ev) const {
+  int d = 0;
+  while (d + 1 < numDomains() && xi > domains_[d].xi1) ++d;
+  const Domain& D = domains_[d];
+  const double Xa = ev.z[boundaryIdx_[d]], Xb = ev.z[boundaryIdx_[d + 1]];
+  return Xa + (xi - D.xi0) * (Xb - Xa) / (D.xi1 - D.xi0);
+}
+
+Beam2D::Stretch SlidingBeam2D::stretch(int e) const {
+  const Domain& D = domains_[elements_[e].domain];
+  return {elemIdx_[e][6], elemIdx_[e][7], D.xi1 - D.xi0, D.xi0, D.xi1};
+}
+
+std::array<double, 2> SlidingBeam2D::position(double xi, double u1, double u2, const Eval& ev) const {
+  const double X = materialCoordinate(xi, ev);
+  const auto g = toGlobal(X + u1, u2);
+  return {ox_ + g[0], oy_ + g[1]};
+}
+
+std::array<double, 2> SlidingBeam2D::toBeamFrame(double fx, double fy) const {
+  return {cb_ * fx + sb_ * fy, -sb_ * fx + cb_ * fy};
+}
+
+std::array<double, 2> SlidingBeam2D::toGlobal(double u1, double u2) const {
+  return {cb_ * u1 - sb_ * u2, sb_ * u1 + cb_ * u2};
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,117 @@
+// SlidingBeam2D: a geometrically exact shear-deformable planar beam in the stretched,
+// non-material coordinate ξ over n variable domains (formulation.md §2–4).
+//
+// Domain i covers ξ ∈ [ξ_i, ξ_{i+1}] with reference length l_i0 and current material
+// length l_i = X_{i+1} − X_i. The boundaries X_k are coordinates of the model: fixed
+// material points (the default, eliminated), kinematic X_k = p(t) (eliminated), or free
+// unknowns that some constraint determines (interior boundaries only, formulation §4).
+// Displacements (u1, u2) and θ are in the beam frame: origin P0 and angle β, so that the
+// global position of the material at ξ is P0 + R(β) ((X + u1) e1 + u2 e2).
+#pragma once
+#include <optional>
+
+#include "elements/beam2d.h"
+#include "elements/sliding_element.h"
+
+namespace slidebeam {
+
+class SlidingBeam2D final : public Beam2D {
+ public:
+  struct DomainSpec {
+    std::string name;
+    double length;                ///< reference length l_i0 in ξ [m]
+    int elements;                 ///< element count (≥ 1)
+    std::optional<double> X0;     ///< initial X_i of the domain's start; default ξ_i
+  };
+  struct Domain {
+    std::string name;
+    double xi0, xi1;  ///< ξ_i, ξ_{i+1}
+    int firstElement, numElements;
+  };
+  enum class BoundaryMode { Fixed, Kinematic, Free };
+
+  /// Builds nodes and boundaries. `endX0` is the initial X of the last boundary
+  /// (default: its ξ). Throws InputError for empty domains or decreasing X0.
+  SlidingBeam2D(std::string name, const BeamSection& section, const std::vector<DomainSpec>& domains,
+                std::optional<double> endX0, double originX, double originY, double angle, DofMap& dofs);
+
+  std::string kind() const override { return "slidingBeam"; }
+
+  int numDomains() const { return static_cast<int>(domains_.size()); }
+  const Domain& domain(int i) const { return domains_.at(i); }
+  /// Domain by name, or -1.
+  int domainIndex(const std::string& name) const;
+  int numBoundaries() const { return numDomains() + 1; }
+  double boundaryXi(int k) const { return k < numDomains() ? domains_[k].xi0 : domains_.back().xi1; }
+  int boundaryNode(int k) const { return nodeAt(boundaryXi(k)); }
+  CoordId boundaryCoord(int k) const { return boundary0_ + k; }
+  int boundaryIndex(int k) const { return boundaryIdx_.at(k); }
+  double initialX(int k) const { return X0_.at(k); }
+  BoundaryMode boundaryMode(int k) const { return mode_.at(k); }
+  /// Boundary k is X_k = p(t). `by` names the object asking, for messages.
+  void setBoundaryKinematic(int k, TimeFunctionPtr p, const std::string& by);
+  /// Boundary k becomes an unknown determined by a constraint of object `by`.
+  /// Throws InputError for an outer boundary (formulation.md §4: outer boundaries must
+  /// be fixed material points or kinematically prescribed) or when already claimed.
+  void setBoundaryFree(int k, const std::string& by);
+  /// Initial rate Ẋ_k(0) of a free boundary; without it the dynamic solver makes it
+  /// consistent with the constraints.
+  void setInitialBoundaryRate(int k, double rate) { Xd0_.at(k) = rate; }
+  std::optional<double> initialBoundaryRate(int k) const { return Xd0_.at(k); }
+  /// Current material length of domain i [m].
+  double domainLength(int i, const Eval& e) const {
+    return e.z[boundaryIdx_[i + 1]] - e.z[boundaryIdx_[i]];
+  }
+  /// Stops with NumericalError once a domain's material length falls below this
+  /// fraction of its reference length (default 1e-3).
+  void setCollapseRatio(double r) { collapseRatio_ = r; }
+
+  /// Ablation of transport terms (tests only, see SlidingTerms).
+  void setOmittedTerms(unsigned omit) { omit_ = omit; }
+  const SlidingElementConstants& constants(int e) const { return consts_.at(e); }
+  const double* inertia() const { return irho_; }
+
+  void prepare(DofMap& dofs) override;
+  void bind(const DofMap& dofs, SparseAssembler& pattern) override;
+  void initialize(State& s) const override;
+  void addResidual(const Eval& e, double* r) const override;
+  void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
+  ElementEnergy energy(const Eval& e) const override;
+  void checkState(const Eval& e) const override;
+  std::string coordinateLabel(int i) const override;
+
+  double materialCoordinate(double xi, const Eval& e) const override;
+  Stretch stretch(int e) const override;
+  std::array<double, 2> position(double xi, double u1, double u2, const Eval& e) const override;
+  std::array<double, 2> toBeamFrame(double fx, double fy) const override;
+  std::array<double, 2> toGlobal(double u1, double u2) const override;
+  /// Unified indices of element e: (q(6), X_{i+1}, X_i).
+  const std::array<int, 8>& elementIndices(int e) const { return elemIdx_[e]; }
+  /// Origin P0 [m] of the beam frame (global).
+  std::array<double, 2> origin() const { return {ox_, oy_}; }
+  /// Name of boundary k, "<domain>.start" or "<last domain>.end".
+  std::string boundaryName(int k) const;
+
+ private:
+  void gather8(int e, const double* v, double* out) const {
+    const auto& ix = elemIdx_[e];
+    for (int i = 0; i < 8; ++i) out[i] = v[ix[i]];
+  }
+  std::vector<Domain> domains_;
+  std::vector<SlidingElementConstants> consts_;
+  std::vector<double> X0_;
+  std::vector<std::optional<double>> Xd0_;
+  std::vector<BoundaryMode> mode_;
+  std::vector<TimeFunctionPtr> kinematic_;
+  std::vector<std::string> claimedBy_;
+  CoordId boundary0_ = -1;
+  std::vector<int> boundaryIdx_;
+  std::vector<std::array<int, 8>> elemIdx_;
+  std::vector<BlockId> blocks_;
+  double irho_[3];
+  double ox_, oy_, cb_, sb_;
+  double collapseRatio_ = 1e-3;
+  unsigned omit_ = 0;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,95 @@
+// Consistent initial rates and accelerations (formulation.md §6). Constraint time
+// derivatives are taken along the trajectory z(τ) = z + τ ż (+ driven coordinates on
+// their functions) by central differences of the constraint rows C(z(τ), t + τ).
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+#include "solvers/linear_solver.h"
+#include "solvers/time_integrator.h"
+
+namespace slidebeam {
+namespace {
+
+// C along the trajectory at t + tau; `withAcc` adds ½τ² z̈ for free coordinates.
+Eigen::VectorXd constraintsAlong(System& sys, const State& s, double tau, bool withAcc) {
+  const DofMap& d = sys.dofs();
+  State x = s;
+  x.t = s.t + tau;
+  for (int i = 0; i < d.nFree(); ++i) x.z[i] = s.z[i] + tau * s.zd[i] + (withAcc ? 0.5 * tau * tau * s.zdd[i] : 0.0);
+  sys.applyDriven(x);
+  Eigen::VectorXd r;
+  sys.residual(x.eval(), r);
+  return r.segment(d.nFree(), d.nMult());
+}
+
+}  // namespace
+
+void makeVelocitiesConsistent(System& sys, State& s) {
+  const DofMap& d = sys.dofs();
+  const std::vector<int> P = d.rateFromConstraints();
+  if (P.empty() || d.nMult() == 0) return;
+  const double tau = 1e-6 * std::max(1.0, std::abs(s.t));
+  auto cdot = [&]() {
+    return Eigen::VectorXd((constraintsAlong(sys, s, tau, false) - constraintsAlong(sys, s, -tau, false)) / (2 * tau));
+  };
+  // C_Q restricted to the multiplier rows and the P columns.
+  sys.jacobian(s.eval(), {1.0, 0.0, 0.0});
+  const CscMatrix& J = sys.matrix();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(d.nMult(), static_cast<int>(P.size()));
+  for (std::size_t c = 0; c < P.size(); ++c)
+    for (int k = J.colPtr[P[c]]; k < J.colPtr[P[c] + 1]; ++k) {
+      const int i = J.rowIdx[k];
+      if (d.isMultiplierIndex(i)) A(i - d.nFree(), static_cast<int>(c)) = J.values[k];
+    }
+  const Eigen::VectorXd b = cdot();
+  const Eigen::VectorXd delta = A.colPivHouseholderQr().solve(-b);
+  for (std::size_t c = 0; c < P.size(); ++c) s.zd[P[c]] += delta[static_cast<int>(c)];
+}
+
+void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind) {
+  const DofMap& d = sys.dofs();
+  const int nf = d.nFree(), nu = d.nUnknowns();
+  if (nu == 0) return;
+  // Force rows: r0 with zero free accelerations and zero multipliers.
+  for (int i = 0; i < nf; ++i) s.zdd[i] = 0.0;
+  for (int i = nf; i < nu; ++i) s.z[i] = 0.0;
+  Eigen::VectorXd r0;
+  sys.residual(s.eval(), r0);
+  // Constraint rows: C̈ at zero free accelerations, by a second central difference.
+  if (d.nMult() > 0) {
+    const double tau = 1e-4 * std::max(1.0, std::abs(s.t));
+    const Eigen::VectorXd cp = constraintsAlong(sys, s, tau, false), cm = constraintsAlong(sys, s, -tau, false);
+    const Eigen::VectorXd c0 = r0.segment(nf, d.nMult());
+    r0.segment(nf, d.nMult()) = (cp - 2.0 * c0 + cm) / (tau * tau);
+  }
+  // Matrix: ∂r/∂q̈ in the coordinate block, C_Q and the λ columns from ∂r/∂z.
+  sys.jacobian(s.eval(), {0.0, 0.0, 1.0});
+  const std::vector<double> Jm = sys.matrix().values;
+  sys.jacobian(s.eval(), {1.0, 0.0, 0.0});
+  CscMatrix A = sys.matrix();
+  for (int j = 0; j < nu; ++j)
+    for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k) {
+      const int i = A.rowIdx[k];
+      if (i < nf && j < nf) A.values[k] = Jm[k];
+    }
+  auto lin = makeLinearSolver(kind);
+  Eigen::VectorXd x = -r0.head(nu);
+  try {
+    lin->analyze(A);
+    lin->factorize(A);
+  } catch (const SingularMatrix& e) {
+    std::ostringstream os;
+    os << "consistent initial accelerations: the mass/constraint matrix is singular";
+    if (e.column() >= 0) os << " at " << d.label(e.column());
+    os << " (a coordinate without mass or constraint?)";
+    throw NumericalError(os.str(), s.t);
+  }
+  lin->solve(x.data());
+  if (!x.allFinite()) throw NumericalError("consistent initial accelerations are not finite", s.t);
+  for (int i = 0; i < nf; ++i) s.zdd[i] = x[i];
+  for (int i = nf; i < nu; ++i) s.z[i] = x[i];
+}
+
+}  // namespace slidebeam

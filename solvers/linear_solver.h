@@ -1,0 +1,45 @@
+// Sparse direct solution of the (unsymmetric, saddle-point) iteration matrix.
+// The symbolic analysis (ordering) is done once per pattern; numeric factorizations
+// reuse it (formulation.md §6).
+#pragma once
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "core/sparse_assembler.h"
+
+namespace slidebeam {
+
+/// Thrown by factorize() for a (numerically) singular matrix. `column` is the
+/// unknown whose pivot vanished, or -1 if unknown.
+class SingularMatrix : public std::runtime_error {
+ public:
+  SingularMatrix(const std::string& what, int column) : std::runtime_error(what), column_(column) {}
+  int column() const { return column_; }
+
+ private:
+  int column_;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  /// Symbolic analysis of the pattern of A; call once per pattern.
+  virtual void analyze(const CscMatrix& A) = 0;
+  /// Numeric factorization of A (same pattern). Throws SingularMatrix.
+  virtual void factorize(const CscMatrix& A) = 0;
+  /// Solves A x = b in place (b overwritten by x).
+  virtual void solve(double* b) = 0;
+  /// Factorizations done so far.
+  int factorizations() const { return count_; }
+
+ protected:
+  int count_ = 0;
+};
+
+enum class LinearSolverKind { Klu, Umfpack };
+std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverKind kind);
+/// "klu" or "umfpack"; InputError otherwise.
+LinearSolverKind parseLinearSolverKind(const std::string& name);
+
+}  // namespace slidebeam

@@ -1,0 +1,92 @@
+#include "solvers/newton.h"
+
+#include <cmath>
+#include <limits>
+
+namespace slidebeam {
+
+NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind) : opt_(opt), linear_(makeLinearSolver(kind)) {}
+
+double NewtonSolver::norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const {
+  double m = 0;
+  for (int i = 0; i < nq; ++i) m = std::max(m, std::abs(dx[i]) / (opt_.atol + opt_.rtol * std::abs(x[i])));
+  return m;
+}
+
+void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
+  const CscMatrix& J = p.jacobian(x);
+  if (!analyzed_) {
+    linear_->analyze(J);
+    analyzed_ = true;
+  }
+  linear_->factorize(J);
+  ++stats_.jacobians;
+  haveMatrix_ = true;
+  fresh_ = true;
+  refreshNext_ = false;
+}
+
+bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure& fail) {
+  const int nq = p.numCoordinates();
+  fail = {};
+  if (!opt_.modified || !haveMatrix_ || refreshNext_) refresh(p, x);
+  else fresh_ = false;
+  const Eigen::VectorXd x0 = x;
+  // A stale matrix gets one retry from the start point with a fresh one.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) {
+      if (fresh_) break;
+      x = x0;
+      refresh(p, x);
+    }
+    double prev = 0;
+    double eta = (attempt == 0 && opt_.trustPreviousRate) ? std::pow(std::max(eta_, 1e-8), 0.8) : 1.0;
+    bool restart = false;
+    for (int it = 1; it <= opt_.maxIterations && !restart; ++it) {
+      p.residual(x, r_);
+      ++stats_.residuals;
+      ++stats_.iterations;
+      fail.iterations = it;
+      if (!r_.allFinite()) {
+        fail.reason = "the residual is not finite (NaN or Inf)";
+        fail.residual = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < r_.size(); ++i)
+          if (!std::isfinite(r_[i])) { fail.worstIndex = i; break; }
+        return false;
+      }
+      if (!opt_.modified && it > 1) refresh(p, x);
+      dx_ = -r_;
+      linear_->solve(dx_.data());
+      const double n = norm(dx_, x, nq);
+      fail.increment = n;
+      fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
+      if (!std::isfinite(n)) {
+        fail.reason = "the Newton increment is not finite";
+        return false;
+      }
+      if (it > 1) {
+        const double theta = n / prev;
+        if (theta >= 1.0) {
+          fail.reason = "Newton diverges (contraction rate " + std::to_string(theta) + ")";
+          restart = true;
+          continue;
+        }
+        eta = theta / (1.0 - theta);
+        if (theta > opt_.refreshRate) refreshNext_ = true;
+      }
+      x += dx_;
+      // Accept when the estimated remaining error is within tolerance, or when the
+      // increment itself is far below it (round-off level).
+      if (eta * n <= 1.0 || n <= 1e-3) {
+        eta_ = eta;
+        return true;
+      }
+      prev = n;
+    }
+    if (!restart) fail.reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
+  }
+  refreshNext_ = true;
+  return false;
+}
+
+}  // namespace slidebeam

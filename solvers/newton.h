@@ -1,0 +1,78 @@
+// Newton's method for the algebraic systems of statics and of each time step, full or
+// modified (the iteration matrix is reused, across steps too, until convergence slows).
+//
+// Convergence is judged on the increment, in the weighted max-norm
+//   ‖Δ‖ = max_i |Δ_i| / (atol + rtol |x_i|)   over the coordinate unknowns
+// (multipliers follow the coordinates and are not weighted). With a reused matrix the
+// iteration contracts linearly with rate θ_k = ‖Δ_k‖/‖Δ_{k-1}‖, and the remaining error
+// is estimated as θ/(1−θ)‖Δ_k‖ (Hairer & Wanner, Solving ODEs II, §IV.8); the iterate
+// is accepted when that estimate is ≤ 1. The residual is also required to be finite.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+
+#include "core/sparse_assembler.h"
+#include "solvers/linear_solver.h"
+
+namespace slidebeam {
+
+/// What Newton iterates on: x are the nUnknowns Newton unknowns (free Q, then λ).
+class NonlinearProblem {
+ public:
+  virtual ~NonlinearProblem() = default;
+  virtual int size() const = 0;
+  /// Number of leading coordinate unknowns (the rest are multipliers).
+  virtual int numCoordinates() const = 0;
+  /// r(x), size() entries.
+  virtual void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) = 0;
+  /// Iteration matrix at x (pattern fixed).
+  virtual const CscMatrix& jacobian(const Eigen::VectorXd& x) = 0;
+};
+
+struct NewtonOptions {
+  double rtol = 1e-10, atol = 1e-10;  ///< weights of the increment norm [m, rad]
+  int maxIterations = 25;
+  bool modified = true;       ///< reuse the iteration matrix while it contracts well
+  double refreshRate = 0.25;  ///< refactor for the next solve once θ exceeds this
+  /// Accept after the first iteration when (previous θ)·‖Δ₁‖ ≤ 1, as in RADAU5; apt for
+  /// time steps, not for load steps (whose first increments vary a lot).
+  bool trustPreviousRate = true;
+};
+
+struct NewtonStats {
+  long iterations = 0, jacobians = 0, residuals = 0;
+};
+
+/// Why a Newton solve failed: iterations used, last increment norm (weighted), max-norm
+/// of the last residual and the index of its largest entry.
+struct NewtonFailure {
+  std::string reason;
+  int iterations = 0;
+  double increment = 0, residual = 0;
+  int worstIndex = -1;
+};
+
+class NewtonSolver {
+ public:
+  NewtonSolver(NewtonOptions opt, LinearSolverKind kind);
+  /// Solves r(x) = 0 from the initial guess x. Returns false (and fills `fail`) when it
+  /// does not converge; x then holds the last iterate. Throws SingularMatrix.
+  bool solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure& fail);
+  /// Forces a new iteration matrix at the next solve (after a step-size change).
+  void invalidate() { fresh_ = false; haveMatrix_ = false; }
+  const NewtonStats& stats() const { return stats_; }
+  const NewtonOptions& options() const { return opt_; }
+  LinearSolver& linear() { return *linear_; }
+
+ private:
+  double norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const;
+  void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
+  NewtonOptions opt_;
+  std::unique_ptr<LinearSolver> linear_;
+  bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
+  double eta_ = 1.0;  // contraction estimate carried between solves
+  NewtonStats stats_;
+  Eigen::VectorXd r_, dx_;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,119 @@
+// KLU (SuiteSparse) through its C interface: BTF + AMD ordering once, then klu_refactor
+// with the kept pivot order, falling back to a pivoting klu_factor when the reused
+// pivots become poor (reciprocal pivot growth estimate too small).
+#include <klu.h>
+#include <umfpack.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/errors.h"
+#include "solvers/linear_solver.h"
+
+namespace slidebeam {
+namespace {
+
+class KluSolver final : public LinearSolver {
+ public:
+  KluSolver() { klu_defaults(&common_); }
+  ~KluSolver() override { release(); }
+
+  void analyze(const CscMatrix& A) override {
+    release();
+    n_ = A.n;
+    sym_ = klu_analyze(A.n, const_cast<int*>(A.colPtr.data()), const_cast<int*>(A.rowIdx.data()), &common_);
+    if (!sym_) throw SingularMatrix("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")", -1);
+  }
+
+  void factorize(const CscMatrix& A) override {
+    require(sym_ != nullptr, "KluSolver::factorize before analyze");
+    int* Ap = const_cast<int*>(A.colPtr.data());
+    int* Ai = const_cast<int*>(A.rowIdx.data());
+    double* Ax = const_cast<double*>(A.values.data());
+    ++count_;
+    if (num_) {
+      const int ok = klu_refactor(Ap, Ai, Ax, sym_, num_, &common_);
+      if (ok && common_.status == KLU_OK) {
+        klu_rcond(sym_, num_, &common_);
+        if (common_.rcond > 1e-12) return;
+      }
+      klu_free_numeric(&num_, &common_);
+    }
+    num_ = klu_factor(Ap, Ai, Ax, sym_, &common_);
+    if (!num_ || common_.status != KLU_OK) {
+      const int col = common_.singular_col >= 0 && common_.singular_col < n_ ? common_.singular_col : -1;
+      if (num_) klu_free_numeric(&num_, &common_);
+      throw SingularMatrix("the iteration matrix is singular", col);
+    }
+  }
+
+  void solve(double* b) override {
+    require(num_ != nullptr, "KluSolver::solve before factorize");
+    klu_solve(sym_, num_, n_, 1, b, &common_);
+  }
+
+ private:
+  void release() {
+    if (num_) klu_free_numeric(&num_, &common_);
+    if (sym_) klu_free_symbolic(&sym_, &common_);
+  }
+  klu_common common_;
+  klu_symbolic* sym_ = nullptr;
+  klu_numeric* num_ = nullptr;
+  int n_ = 0;
+};
+
+class UmfpackSolver final : public LinearSolver {
+ public:
+  UmfpackSolver() { umfpack_di_defaults(control_); }
+  ~UmfpackSolver() override { release(); }
+
+  void analyze(const CscMatrix& A) override {
+    release();
+    A_ = &A;
+    const int st = umfpack_di_symbolic(A.n, A.n, A.colPtr.data(), A.rowIdx.data(), A.values.data(), &sym_,
+                                       control_, info_);
+    if (st != UMFPACK_OK) throw SingularMatrix("UMFPACK symbolic analysis failed (status " + std::to_string(st) + ")", -1);
+  }
+
+  void factorize(const CscMatrix& A) override {
+    require(sym_ != nullptr, "UmfpackSolver::factorize before analyze");
+    A_ = &A;
+    if (num_) umfpack_di_free_numeric(&num_);
+    ++count_;
+    const int st = umfpack_di_numeric(A.colPtr.data(), A.rowIdx.data(), A.values.data(), sym_, &num_, control_, info_);
+    if (st != UMFPACK_OK) throw SingularMatrix("the iteration matrix is singular (UMFPACK status " + std::to_string(st) + ")", -1);
+  }
+
+  void solve(double* b) override {
+    require(num_ != nullptr, "UmfpackSolver::solve before factorize");
+    x_.assign(b, b + A_->n);
+    umfpack_di_solve(UMFPACK_A, A_->colPtr.data(), A_->rowIdx.data(), A_->values.data(), b, x_.data(), num_,
+                     control_, info_);
+  }
+
+ private:
+  void release() {
+    if (num_) umfpack_di_free_numeric(&num_);
+    if (sym_) umfpack_di_free_symbolic(&sym_);
+  }
+  double control_[UMFPACK_CONTROL], info_[UMFPACK_INFO];
+  void *sym_ = nullptr, *num_ = nullptr;
+  const CscMatrix* A_ = nullptr;
+  std::vector<double> x_;
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverKind kind) {
+  if (kind == LinearSolverKind::Umfpack) return std::make_unique<UmfpackSolver>();
+  return std::make_unique<KluSolver>();
+}
+
+LinearSolverKind parseLinearSolverKind(const std::string& name) {
+  if (name == "klu") return LinearSolverKind::Klu;
+  if (name == "umfpack") return LinearSolverKind::Umfpack;
+  throw InputError("unknown linear solver '" + name + "' (use klu or umfpack)");
+}
+
+}  // namespace slidebeam

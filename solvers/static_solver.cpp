@@ -1,0 +1,87 @@
+#include "solvers/static_solver.h"
+
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace slidebeam {
+
+class StaticSolver::Problem final : public NonlinearProblem {
+ public:
+  Problem(System& sys, State& s, double factor) : sys_(sys), s_(s), factor_(factor) {}
+  int size() const override { return sys_.nUnknowns(); }
+  int numCoordinates() const override { return sys_.dofs().nFree(); }
+  void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
+    s_.z.head(size()) = x;
+    sys_.residual(s_.eval(factor_), full_);
+    r = full_.head(size());
+  }
+  const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
+    s_.z.head(size()) = x;
+    sys_.jacobian(s_.eval(factor_), {1.0, 0.0, 0.0});
+    return sys_.matrix();
+  }
+
+ private:
+  System& sys_;
+  State& s_;
+  double factor_;
+  Eigen::VectorXd full_;
+};
+
+StaticSolver::StaticSolver(System& sys, StaticOptions opt) : sys_(sys), opt_(opt), newton_(opt.newton, opt.linear) {
+  require(opt.loadSteps >= 1, "StaticSolver: loadSteps must be >= 1");
+}
+
+const StaticStats& StaticSolver::stats() const {
+  stats_.newton = newton_.stats();
+  return stats_;
+}
+
+void StaticSolver::solve(State& s, const std::function<void(const State&, double)>& loadStep) {
+  sys_.applyDriven(s);
+  s.zd.setZero();
+  s.zdd.setZero();
+  double done = 0.0, inc = 1.0 / opt_.loadSteps;
+  int bisections = 0;
+  while (done < 1.0 - 1e-12) {
+    const double target = std::min(1.0, done + inc);
+    const Eigen::VectorXd saved = s.z;
+    Problem p(sys_, s, target);
+    Eigen::VectorXd x = s.z.head(sys_.nUnknowns());
+    NewtonFailure fail;
+    bool ok;
+    try {
+      ok = newton_.solve(p, x, fail);
+    } catch (const SingularMatrix& e) {
+      std::ostringstream os;
+      os << "statics: singular stiffness matrix at load factor " << target;
+      if (e.column() >= 0) os << "; unconstrained: " << sys_.dofs().label(e.column());
+      throw NumericalError(os.str(), s.t);
+    }
+    if (ok) {
+      s.z.head(sys_.nUnknowns()) = x;
+      ok = s.z.allFinite();
+      if (ok) sys_.checkState(s.eval());
+    }
+    if (!ok) {
+      s.z = saved;
+      if (bisections >= opt_.maxBisections) {
+        std::ostringstream os;
+        os << "statics: " << (fail.reason.empty() ? "non-finite state" : fail.reason) << " at load factor "
+           << target << " after " << bisections << " bisections; max |residual| = " << fail.residual;
+        if (fail.worstIndex >= 0) os << " at " << sys_.dofs().label(fail.worstIndex);
+        throw NumericalError(os.str(), s.t);
+      }
+      inc *= 0.5;
+      ++bisections;
+      ++stats_.bisections;
+      continue;
+    }
+    done = target;
+    ++stats_.loadSteps;
+    if (loadStep) loadStep(s, done);
+  }
+}
+
+}  // namespace slidebeam

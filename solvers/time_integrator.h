@@ -1,0 +1,71 @@
+// Implicit time integration of the index-3 DAE  r(Q, Q̇, Q̈, λ, t) = 0, C(Q, t) = 0.
+//
+// One scheme family: generalized-α for constrained systems in the Arnold–Brüls form
+// (Multibody Syst. Dyn. 18, 2007), with pseudo-accelerations a:
+//   (1−α_m) a_{n+1} + α_m a_n = (1−α_f) q̈_{n+1} + α_f q̈_n
+//   q_{n+1} = q_n + h v_n + h²(½−β) a_n + h²β a_{n+1},  v_{n+1} = v_n + h(1−γ) a_n + hγ a_{n+1}
+// and equilibrium and constraints enforced exactly at t_{n+1}. α_m = α_f = 0, β = ¼,
+// γ = ½ is the trapezoidal rule (Newmark's average acceleration) of the paper.
+// Constraint rows and multipliers are scaled by 1/(βh²) for conditioning (Bottasso,
+// Bauchau & Cardona 2007); results are unchanged by it.
+#pragma once
+#include <atomic>
+#include <functional>
+
+#include "core/system.h"
+#include "solvers/newton.h"
+
+namespace slidebeam {
+
+struct IntegratorOptions {
+  enum class Scheme { Trapezoidal, GeneralizedAlpha };
+  Scheme scheme = Scheme::Trapezoidal;
+  double rhoInf = 0.9;     ///< spectral radius at infinity (generalized-α), 0..1
+  double dt = 1e-3;        ///< constant step [s]
+  int maxHalvings = 0;     ///< step halvings allowed after a Newton failure
+  NewtonOptions newton;
+  LinearSolverKind linear = LinearSolverKind::Klu;
+};
+
+struct IntegratorStats {
+  long steps = 0, halvings = 0;
+  NewtonStats newton;
+};
+
+class TimeIntegrator {
+ public:
+  /// Throws PreconditionError for invalid options (dt ≤ 0, rhoInf outside [0, 1]).
+  TimeIntegrator(System& sys, IntegratorOptions opt);
+
+  /// Makes the state consistent at s.t: rates of coordinates flagged by the model
+  /// (free domain boundaries) from the velocity constraints, then accelerations and
+  /// multipliers from the saddle-point system (formulation.md §6). Throws NumericalError.
+  void initialize(State& s);
+  /// Advances s by one nominal step (with halvings if allowed). Throws NumericalError.
+  void step(State& s);
+  /// Calls step() until t_end (within 1e-9 dt), calling `accepted` after each step;
+  /// returns early, with false, when *stop becomes true.
+  bool run(State& s, double tEnd, const std::function<void(const State&)>& accepted,
+           const std::atomic<bool>* stop = nullptr);
+  const IntegratorStats& stats() const;
+  const IntegratorOptions& options() const { return opt_; }
+
+ private:
+  class StepProblem;
+  bool tryStep(State& s, double h, std::string& why);
+  void advance(State& s, double h, int depth);
+  System& sys_;
+  IntegratorOptions opt_;
+  double am_ = 0, af_ = 0, beta_ = 0.25, gamma_ = 0.5;
+  Eigen::VectorXd acc_;  // pseudo-accelerations a_n of the free coordinates
+  NewtonSolver newton_;
+  mutable IntegratorStats stats_;
+  double hCurrent_ = 0;
+};
+
+/// Consistent initial conditions on their own (used by TimeIntegrator::initialize).
+void makeVelocitiesConsistent(System& sys, State& s);
+/// Solves for q̈ (free coordinates) and λ at s; returns the pseudo-acceleration vector.
+void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind);
+
+}  // namespace slidebeam
