@@ -37,6 +37,9 @@ void defineCommon(mu::Parser& p) {
   p.DefineFun("ramp", rampFn);
   p.DefineFun("cosramp", cosrampFn);
   p.DefineFun("piecewise", piecewiseFn);
+  p.DefineFun("ceil", static_cast<double (*)(double)>(std::ceil));
+  p.DefineFun("floor", static_cast<double (*)(double)>(std::floor));
+  p.DefineFun("round", static_cast<double (*)(double)>(std::round));
 }
 
 bool validName(const std::string& n) {

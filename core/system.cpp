@@ -1,5 +1,6 @@
 #include "core/system.h"
 
+#include "core/drawing.h"
 #include "core/errors.h"
 
 namespace slidebeam {
@@ -72,6 +73,18 @@ ElementEnergy System::energy(const Eval& e) const {
     t.strain += x.strain;
   }
   return t;
+}
+
+}  // namespace slidebeam
+
+namespace slidebeam {
+
+void System::draw(const Eval& e, Drawing& d) const {
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const int first = d.numCells();
+    components_[k]->draw(e, d);
+    for (int c = first; c < d.numCells(); ++c) d.setCell("object", c, {static_cast<double>(k)});
+  }
 }
 
 }  // namespace slidebeam

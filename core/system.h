@@ -57,6 +57,8 @@ class System {
   void checkState(const Eval& e) const;
   /// Total kinetic and strain energy [J].
   ElementEnergy energy(const Eval& e) const;
+  /// Draws every component; cell data "object" holds the component's number.
+  void draw(const Eval& e, Drawing& d) const;
 
  private:
   void addComponent(std::unique_ptr<Component> c);

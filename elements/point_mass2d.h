@@ -1,5 +1,7 @@
 // PointMass2D: a particle with mass m [kg] and absolute position coordinates (x, y) [m].
 #pragma once
+#include <array>
+
 #include "core/component.h"
 
 namespace slidebeam {
@@ -11,6 +13,7 @@ class PointMass2D final : public Component {
   std::string kind() const override { return "pointMass"; }
   CoordId coord(int c) const { return c0_ + c; }
   double mass() const { return m_; }
+  std::array<double, 2> initialPosition() const { return {x0_, y0_}; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void initialize(State& s) const override;
   void addResidual(const Eval& e, double* r) const override;

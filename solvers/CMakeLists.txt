@@ -1,3 +1,3 @@
 add_library(slidebeam_solvers
-  initial_conditions.cpp newton.cpp sparse_direct_solvers.cpp static_solver.cpp time_integrator.cpp)
+  analysis.cpp initial_conditions.cpp newton.cpp sparse_direct_solvers.cpp static_solver.cpp time_integrator.cpp)
 target_link_libraries(slidebeam_solvers PUBLIC slidebeam_core PRIVATE SuiteSparse::solvers)

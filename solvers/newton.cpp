@@ -1,6 +1,8 @@
 #include "solvers/newton.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace slidebeam {
@@ -58,6 +60,7 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       dx_ = -r_;
       linear_->solve(dx_.data());
       const double n = norm(dx_, x, nq);
+      if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "  it %d |dx| %.3e |r| %.3e\n", it, n, r_.cwiseAbs().maxCoeff());
       fail.increment = n;
       fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
       if (!std::isfinite(n)) {
@@ -66,12 +69,14 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       }
       if (it > 1) {
         const double theta = n / prev;
-        if (theta >= 1.0) {
+        // A stale matrix that stops contracting is refreshed. With a fresh matrix Newton
+        // may be non-monotone far from the solution: only late growth counts as divergence.
+        if (theta >= 1.0 && (!fresh_ || it > 8)) {
           fail.reason = "Newton diverges (contraction rate " + std::to_string(theta) + ")";
           restart = true;
           continue;
         }
-        eta = theta / (1.0 - theta);
+        eta = theta < 1.0 ? theta / (1.0 - theta) : 1e6;
         if (theta > opt_.refreshRate) refreshNext_ = true;
       }
       x += dx_;
@@ -83,6 +88,8 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       }
       prev = n;
     }
+    if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
+    if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
     if (!restart) fail.reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
   }
   refreshNext_ = true;

@@ -1,0 +1,34 @@
+// Reaction sensors of constraints: multipliers of support and guide rows, and the
+// generalized reactions of eliminated (prescribed) coordinates.
+#pragma once
+#include "core/sensor.h"
+
+namespace slidebeam {
+
+class PrescribedCoordinates;
+class MovingSupport;
+class PrismaticGuide;
+
+class ReactionSensor final : public Sensor {
+ public:
+  /// For fix/prescribe: one component per coordinate, the reaction R_j [N or N m] (the
+  /// force the support exerts on the model). Optional `lambda` components give λ = −R.
+  ReactionSensor(std::string name, const PrescribedCoordinates& c, bool lambdaToo);
+  /// For a MovingSupport: lambda_axial, lambda_transverse, lambda_rotation (active rows).
+  ReactionSensor(std::string name, const MovingSupport& s, std::vector<std::string> fields);
+  /// For a PrismaticGuide: lambda_axial, lambda_opening, normal_force, opening_term.
+  ReactionSensor(std::string name, const PrismaticGuide& g, std::vector<std::string> fields);
+  std::vector<std::string> components() const override { return fields_; }
+  void evaluate(const SensorContext& c, std::vector<double>& out) const override;
+  bool needsResidual() const override { return prescribed_ != nullptr; }
+  static std::vector<std::string> supportFields() { return {"lambda_axial", "lambda_transverse", "lambda_rotation"}; }
+  static std::vector<std::string> guideFields() { return {"lambda_axial", "lambda_opening", "normal_force", "opening_term"}; }
+
+ private:
+  const PrescribedCoordinates* prescribed_ = nullptr;
+  const MovingSupport* support_ = nullptr;
+  const PrismaticGuide* guide_ = nullptr;
+  std::vector<std::string> fields_;
+};
+
+}  // namespace slidebeam

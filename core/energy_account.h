@@ -1,0 +1,46 @@
+// Energy balance of a run (formulation.md §5, §7.1): kinetic and strain energy, and the
+// work done on the model by each work channel — loads, supports (driven coordinates
+// and support constraints) and guides (the guide-opening term).
+//
+// With the Euler–Lagrange residual r = r_int + r_ext, Q̇ᵀ r_int = d/dt (T + W_int), so
+//   d/dt (T + W_int) = −Q̇ᵀ r_ext (over all coordinates) + Σ_driven ṗ_j R_j,
+// R_j being the residual at driven row j (its reaction). Work increments use the
+// trapezoidal rule in displacement, ½ (f_n + f_{n+1})·(Q_{n+1} − Q_n), which for the
+// trapezoidal time integrator makes the discrete balance of a linear model exact.
+#pragma once
+#include <Eigen/Core>
+
+#include "core/component.h"
+#include "core/state.h"
+
+namespace slidebeam {
+
+class System;
+
+class EnergyAccount {
+ public:
+  /// Starts the balance at state s (works set to zero).
+  void start(const System& sys, const State& s);
+  /// Adds the work done from the previous state to s.
+  void update(const System& sys, const State& s);
+
+  double kinetic() const { return kinetic_; }
+  double strain() const { return strain_; }
+  double work(WorkChannel ch) const { return work_[static_cast<int>(ch)]; }
+  /// (T + W_int) − (T + W_int)(start) − all work: zero for an exact balance [J].
+  double balance() const;
+  bool started() const { return started_; }
+
+ private:
+  struct Snapshot {
+    Eigen::VectorXd z;
+    Eigen::VectorXd rLoad, rSupport, rGuide, rTotal;
+  };
+  Snapshot snapshot(const System& sys, const State& s) const;
+  Snapshot prev_;
+  double kinetic_ = 0, strain_ = 0, e0_ = 0;
+  double work_[4] = {0, 0, 0, 0};
+  bool started_ = false;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,78 @@
+#include "core/output.h"
+
+#include <cmath>
+
+#include "core/drawing.h"
+#include "core/system.h"
+
+namespace slidebeam {
+
+std::vector<std::string> sensorColumns(const std::vector<std::unique_ptr<Sensor>>& sensors) {
+  std::vector<std::string> c;
+  for (const auto& s : sensors)
+    for (const auto& comp : s->components()) c.push_back(s->name() + "." + comp);
+  return c;
+}
+
+Output::Output(const System& sys, const std::vector<std::unique_ptr<Sensor>>& sensors, OutputOptions opt)
+    : sys_(sys), sensors_(sensors), opt_(std::move(opt)), csv_(opt_.dir + "/sensors.csv", sensorColumns(sensors)) {
+  if (opt_.vtk) vtk_ = std::make_unique<VtkSeriesWriter>(opt_.dir, opt_.stem);
+  for (const auto& s : sensors) {
+    needResidual_ = needResidual_ || s->needsResidual();
+    needEnergy_ = needEnergy_ || s->needsEnergy();
+  }
+}
+
+void Output::writeRow(const State& s) {
+  std::vector<double> v;
+  Eigen::VectorXd r;
+  if (needResidual_) sys_.residual(s.eval(), r);
+  SensorContext c{sys_, s, needResidual_ ? &r : nullptr, needEnergy_ ? &energy_ : nullptr};
+  for (const auto& sn : sensors_) sn->evaluate(c, v);
+  csv_.row(s.t, v);
+  lastRowT_ = s.t;
+  haveRow_ = true;
+}
+
+void Output::writeFrame(const State& s) {
+  if (!vtk_) return;
+  Drawing d;
+  sys_.draw(s.eval(), d);
+  vtk_->write(s.t, d);
+  lastFrameT_ = s.t;
+}
+
+void Output::staticIncrement(const State& s, bool final) {
+  if (!final && !opt_.allLoadSteps) return;
+  if (needEnergy_) energy_.start(sys_, s);
+  writeRow(s);
+  if (final || opt_.allLoadSteps) writeFrame(s);
+}
+
+void Output::dynamicStart(const State& s, double tEnd) {
+  vtkEvery_ = opt_.vtkEvery < 0 ? (tEnd - s.t) / 20.0 : opt_.vtkEvery;
+  nextRow_ = s.t + opt_.sensorEvery;
+  nextFrame_ = s.t + vtkEvery_;
+  if (needEnergy_) energy_.start(sys_, s);
+  if (!(haveRow_ && lastRowT_ == s.t)) writeRow(s);
+  if (lastFrameT_ != s.t) writeFrame(s);
+}
+
+void Output::step(const State& s) {
+  if (needEnergy_) energy_.update(sys_, s);
+  const double eps = 1e-9 * std::max(1.0, std::abs(s.t));
+  if (opt_.sensorEvery <= 0 || s.t >= nextRow_ - eps) {
+    writeRow(s);
+    while (opt_.sensorEvery > 0 && nextRow_ <= s.t + eps) nextRow_ += opt_.sensorEvery;
+  }
+  if (vtkEvery_ <= 0 || s.t >= nextFrame_ - eps) {
+    writeFrame(s);
+    while (vtkEvery_ > 0 && nextFrame_ <= s.t + eps) nextFrame_ += vtkEvery_;
+  }
+}
+
+void Output::finish(const State& s) {
+  if (lastFrameT_ != s.t) writeFrame(s);
+}
+
+}  // namespace slidebeam
