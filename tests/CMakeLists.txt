@@ -1,9 +1,17 @@
 include(GoogleTest)
-add_library(slidebeam_test_support STATIC support/finite_difference.cpp support/random_state.cpp)
+add_library(slidebeam_test_support STATIC
+  support/axial_rod_exact.cpp support/elastica.cpp support/finite_difference.cpp
+  support/model_run.cpp support/random_state.cpp support/scene_fixture.cpp)
 target_include_directories(slidebeam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(slidebeam_test_support PUBLIC slidebeam_constraints slidebeam_solvers GTest::gtest)
+target_compile_definitions(slidebeam_test_support PUBLIC SLIDEBEAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(slidebeam_test_support PUBLIC slidebeam_cli GTest::gtest)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/test_*.cpp)
 add_executable(unit_tests ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE slidebeam_test_support GTest::gtest_main)
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+file(GLOB INTEGRATION_SOURCES CONFIGURE_DEPENDS integration/test_*.cpp)
+add_executable(integration_tests ${INTEGRATION_SOURCES})
+target_link_libraries(integration_tests PRIVATE slidebeam_test_support GTest::gtest_main)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 900)

@@ -10,8 +10,14 @@ namespace slidebeam::test {
 /// accelerations, and to the multipliers; keeps driven coordinates on their functions.
 void perturb(const System& sys, State& s, double amp, unsigned seed);
 
-/// Full residual of `sys` as a function of the Newton unknowns (free Q and λ), with
-/// rates and accelerations held, for FD checks of the k-part of the Jacobian.
+/// The assembled iteration matrix as a dense matrix.
 Eigen::MatrixXd denseJacobian(System& sys, const State& s, const JacobianCoefficients& c);
+
+/// Max relative difference between the assembled tangents (∂r/∂z, ∂r/∂ż, ∂r/∂z̈ over
+/// the Newton unknowns) and central differences of the assembled residual.
+struct TangentCheck {
+  double k = 0, d = 0, m = 0;
+};
+TangentCheck checkTangents(System& sys, const State& s);
 
 }  // namespace slidebeam::test

@@ -1,0 +1,64 @@
+#include "tests/support/model_run.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/run.h"
+
+namespace slidebeam::test {
+
+std::vector<double> Csv::col(const std::string& name) const {
+  for (std::size_t j = 0; j < header.size(); ++j)
+    if (header[j] == name) {
+      std::vector<double> v;
+      for (const auto& r : rows) v.push_back(r[j]);
+      return v;
+    }
+  throw std::runtime_error("sensors.csv has no column '" + name + "'");
+}
+
+Csv readCsv(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  Csv c;
+  std::string line;
+  std::getline(f, line);
+  std::stringstream hs(line);
+  std::string cell;
+  while (std::getline(hs, cell, ',')) c.header.push_back(cell);
+  while (std::getline(f, line)) {
+    std::vector<double> r;
+    std::stringstream ls(line);
+    while (std::getline(ls, cell, ',')) r.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
+    while (r.size() < c.header.size()) r.push_back(std::numeric_limits<double>::quiet_NaN());
+    c.rows.push_back(r);
+  }
+  return c;
+}
+
+std::string sourcePath(const std::string& rel) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/" + rel; }
+
+std::string tempDir(const std::string& prefix) {
+  std::string tmpl = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+  return tmpl;
+}
+
+Csv runModel(const std::string& model, const Overrides& overrides, std::string* outDir) {
+  RunOptions o;
+  o.scene = sourcePath(model);
+  o.outDir = tempDir("sb-test");
+  o.overrides = overrides;
+  o.quiet = true;
+  const int code = runScene(o, nullptr);
+  if (code != 0) throw std::runtime_error(model + ": run exited with " + std::to_string(code));
+  if (outDir) *outDir = o.outDir;
+  return readCsv(o.outDir + "/sensors.csv");
+}
+
+}  // namespace slidebeam::test

@@ -1,0 +1,28 @@
+// Running shipped models from tests and reading their sensors.csv.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/scene/loader.h"
+
+namespace slidebeam::test {
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;  ///< NaN for empty cells
+  /// Column by name; fails the test (throws) if absent.
+  std::vector<double> col(const std::string& name) const;
+  std::size_t size() const { return rows.size(); }
+};
+
+Csv readCsv(const std::string& path);
+/// Absolute path of a file under the source tree ("models/paper/x.xml").
+std::string sourcePath(const std::string& rel);
+/// Runs a model with overrides into a fresh temporary directory (returned through
+/// outDir if given); throws std::runtime_error unless the run exits with 0.
+Csv runModel(const std::string& model, const Overrides& overrides = {}, std::string* outDir = nullptr);
+/// A fresh temporary directory.
+std::string tempDir(const std::string& prefix);
+
+}  // namespace slidebeam::test

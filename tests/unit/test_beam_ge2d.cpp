@@ -1,0 +1,95 @@
+// BeamGE2D: exact tangents, symmetric mass and stiffness, rigid-body invariance of the
+// strain energy, and general reference geometry (inclined, arc meshes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "elements/beam_ge2d.h"
+#include "tests/support/random_state.h"
+#include "tests/support/scene_fixture.h"
+
+namespace slidebeam {
+namespace {
+
+const char* kArcBeam = R"(<scene>
+  <beam name="b" start="0 0" end="1 1" sweep="1.2" elements="6" EA="1e4" GA="5e3" EI="2" rhoA="3" rhoI="0.01"/>
+  <fix beam="b" xi="0" coordinates="u1 u2"/>
+  <distributedLoad beam="b" f1="1" f2="-2" m="0.5"/>
+  <pointLoad beam="b" xi="0.3" F1="1" F2="3"/>
+  <static/>
+</scene>)";
+
+TEST(BeamGE2D, TangentsMatchFiniteDifferences) {
+  Scene sc = test::sceneFromText(kArcBeam);
+  State s = sc.system->makeState();
+  test::perturb(*sc.system, s, 0.2, 3);
+  const auto c = test::checkTangents(*sc.system, s);
+  EXPECT_LT(c.k, 1e-6);
+  EXPECT_LT(c.d, 1e-9);
+  EXPECT_LT(c.m, 1e-9);
+}
+
+TEST(BeamGE2D, MassAndStiffnessAreSymmetric) {
+  Scene sc = test::sceneFromText(kArcBeam);
+  State s = sc.system->makeState();
+  test::perturb(*sc.system, s, 0.3, 5);
+  for (const JacobianCoefficients c : {JacobianCoefficients{1, 0, 0}, JacobianCoefficients{0, 0, 1}}) {
+    const Eigen::MatrixXd J = test::denseJacobian(*sc.system, s, c);
+    EXPECT_LT((J - J.transpose()).cwiseAbs().maxCoeff(), 1e-10 * J.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST(BeamGE2D, StrainEnergyIsInvariantUnderRigidMotion) {
+  Scene sc = test::sceneFromText(kArcBeam);
+  auto& beam = dynamic_cast<BeamGE2D&>(*sc.system->find("b"));
+  State s = sc.system->makeState();
+  // Displacements are in the free coordinates except the fixed root; build the state
+  // directly: deform, then superpose a rigid rotation α about the origin and a shift.
+  Eigen::VectorXd z = s.z;
+  auto strain = [&](const Eigen::VectorXd& zz) {
+    State y = s;
+    y.z = zz;
+    return beam.energy(y.eval()).strain;
+  };
+  for (int n = 0; n < beam.numNodes(); ++n) {
+    z[beam.index(n, 0)] = 0.01 * n * n;
+    z[beam.index(n, 1)] = -0.02 * n;
+    z[beam.index(n, 2)] = 0.05 * std::sin(n);
+  }
+  const double W0 = strain(z);
+  EXPECT_GT(W0, 1e-3);
+  const double a = 0.7, c = std::cos(a), sn = std::sin(a), tx = 0.3, ty = -1.1;
+  Eigen::VectorXd zr = z;
+  for (int n = 0; n < beam.numNodes(); ++n) {
+    const auto X = beam.referencePosition(n);
+    const double x = X[0] + z[beam.index(n, 0)], y = X[1] + z[beam.index(n, 1)];
+    zr[beam.index(n, 0)] = c * x - sn * y + tx - X[0];
+    zr[beam.index(n, 1)] = sn * x + c * y + ty - X[1];
+    zr[beam.index(n, 2)] = z[beam.index(n, 2)] + a;
+  }
+  EXPECT_NEAR(strain(zr), W0, 1e-10 * W0);
+  // A rigid motion of the reference configuration carries no strain at all.
+  Eigen::VectorXd z0 = s.z;
+  for (int n = 0; n < beam.numNodes(); ++n) {
+    const auto X = beam.referencePosition(n);
+    z0[beam.index(n, 0)] = c * X[0] - sn * X[1] + tx - X[0];
+    z0[beam.index(n, 1)] = sn * X[0] + c * X[1] + ty - X[1];
+    z0[beam.index(n, 2)] = a;
+  }
+  EXPECT_LT(strain(z0), 1e-20);
+}
+
+TEST(BeamGE2D, ArcMeshEndsAtItsEndsAndTurnsBySweep) {
+  const auto p = BeamGE2D::mesh({0, 0}, {1, 1}, 8, 1.2);
+  EXPECT_NEAR(p.back()[0], 1.0, 1e-14);
+  EXPECT_NEAR(p.back()[1], 1.0, 1e-14);
+  const double a0 = std::atan2(p[1][1] - p[0][1], p[1][0] - p[0][0]);
+  const double a1 = std::atan2(p[8][1] - p[7][1], p[8][0] - p[7][0]);
+  EXPECT_NEAR(a1 - a0, 1.2 * 7.0 / 8.0, 1e-12);  // chords turn by sweep/n per element
+  // All points on one circle.
+  const auto q = BeamGE2D::mesh({0, 0}, {2, 0}, 4, M_PI);
+  for (const auto& x : q) EXPECT_NEAR(std::hypot(x[0] - 1, x[1]), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace slidebeam
