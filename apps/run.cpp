@@ -76,13 +76,22 @@ int checkScene(const std::string& path, const Overrides& overrides) {
 }
 
 int runScene(const RunOptions& opt, const std::atomic<bool>* stop) {
+  Scene scene;
+  try {
+    scene = loadScene(opt.scene, opt.overrides, allTags());
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kInputError;
+  }
+  return runLoadedScene(scene, opt, stop);
+}
+
+int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>* stop) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
-  Scene scene;
   std::string dir;
   std::unique_ptr<Output> out;
   try {
-    scene = loadScene(opt.scene, opt.overrides, allTags());
     dir = prepareOutputDir(opt, scene);
     scene.output.dir = dir;
     scene.output.stem = scene.stem;

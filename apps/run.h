@@ -20,6 +20,9 @@ enum ExitCode { kOk = 0, kOtherError = 1, kInputError = 2, kNumericalError = 3, 
 
 /// Runs a scene; messages go to stderr, the summary to stdout. Returns an ExitCode.
 int runScene(const RunOptions& opt, const std::atomic<bool>* stop);
+/// Runs an already loaded scene (which callers may modify first, e.g. tests);
+/// opt.scene only labels the run. Returns an ExitCode.
+int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>* stop);
 /// Loads and validates a scene without solving. Returns an ExitCode.
 int checkScene(const std::string& path, const Overrides& overrides);
 

@@ -30,7 +30,7 @@ double AxialRod::u(double X, double t) const {
 double AxialRod::uAtPosition(double x, double t) const {
   // Bisection on X + u(X, t) − x, monotone while the strain stays above −1.
   double a = 0, b = L;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 45; ++i) {
     const double m = 0.5 * (a + b);
     ((m + u(m, t) - x) > 0 ? b : a) = m;
   }

@@ -8,7 +8,7 @@ namespace slidebeam::test {
 
 struct AxialRod {
   double L = 2, EA = 100, rhoA = 2, f = 10, F = -5;
-  int modes = 4000;
+  int modes = 1500;  // the load part decays like n⁻³: the tail is below 1e-8 m
   /// u(X, t) [m] at material point X.
   double u(double X, double t) const;
   /// ũ1 of the material point currently at axial position x: solves X + u(X,t) = x.

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/register_all.h"
 #include "apps/run.h"
 
 namespace slidebeam::test {
@@ -57,6 +58,21 @@ Csv runModel(const std::string& model, const Overrides& overrides, std::string* 
   o.quiet = true;
   const int code = runScene(o, nullptr);
   if (code != 0) throw std::runtime_error(model + ": run exited with " + std::to_string(code));
+  if (outDir) *outDir = o.outDir;
+  return readCsv(o.outDir + "/sensors.csv");
+}
+
+Scene loadModel(const std::string& model, const Overrides& overrides) {
+  return loadScene(sourcePath(model), overrides, allTags());
+}
+
+Csv runLoaded(Scene& scene, std::string* outDir) {
+  RunOptions o;
+  o.scene = scene.file;
+  o.outDir = tempDir("sb-test");
+  o.quiet = true;
+  const int code = runLoadedScene(scene, o, nullptr);
+  if (code != 0) throw std::runtime_error(scene.file + ": run exited with " + std::to_string(code));
   if (outDir) *outDir = o.outDir;
   return readCsv(o.outDir + "/sensors.csv");
 }

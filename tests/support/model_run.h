@@ -22,6 +22,10 @@ std::string sourcePath(const std::string& rel);
 /// Runs a model with overrides into a fresh temporary directory (returned through
 /// outDir if given); throws std::runtime_error unless the run exits with 0.
 Csv runModel(const std::string& model, const Overrides& overrides = {}, std::string* outDir = nullptr);
+/// Loads a model (to modify it before running with runLoaded).
+Scene loadModel(const std::string& model, const Overrides& overrides = {});
+/// Runs a loaded scene into a fresh temporary directory.
+Csv runLoaded(Scene& scene, std::string* outDir = nullptr);
 /// A fresh temporary directory.
 std::string tempDir(const std::string& prefix);
 
