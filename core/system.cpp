@@ -81,9 +81,10 @@ namespace slidebeam {
 
 void System::draw(const Eval& e, Drawing& d) const {
   for (std::size_t k = 0; k < components_.size(); ++k) {
-    const int first = d.numCells();
+    const int firstCell = d.numCells(), firstPoint = d.numPoints();
     components_[k]->draw(e, d);
-    for (int c = first; c < d.numCells(); ++c) d.setCell("object", c, {static_cast<double>(k)});
+    for (int c = firstCell; c < d.numCells(); ++c) d.setCell("object", c, {static_cast<double>(k)});
+    for (int p = firstPoint; p < d.numPoints(); ++p) d.setPoint("object", p, {static_cast<double>(k)});
   }
 }
 

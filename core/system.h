@@ -57,7 +57,7 @@ class System {
   void checkState(const Eval& e) const;
   /// Total kinetic and strain energy [J].
   ElementEnergy energy(const Eval& e) const;
-  /// Draws every component; cell data "object" holds the component's number.
+  /// Draws every component; point and cell data "object" hold the component's number.
   void draw(const Eval& e, Drawing& d) const;
 
  private:
