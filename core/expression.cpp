@@ -93,6 +93,7 @@ Expression::Expression(const std::string& text, const ParameterSet& params,
 Expression::~Expression() = default;
 
 double Expression::operator()(const std::vector<double>& values) const {
+  require(values.size() <= vars_.size(), "Expression: more values than variables");
   std::copy(values.begin(), values.end(), vars_.begin());
   double v;
   try {
@@ -105,7 +106,7 @@ double Expression::operator()(const std::vector<double>& values) const {
 }
 
 double Expression::at(double v) const {
-  vars_[0] = v;
+  if (!vars_.empty()) vars_[0] = v;
   double r;
   try {
     r = parser_->Eval();

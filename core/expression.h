@@ -38,7 +38,7 @@ class Expression {
   /// Evaluates with the variables set to `values` (same order as in the constructor).
   /// Throws InputError if the result is not finite.
   double operator()(const std::vector<double>& values = {}) const;
-  /// Fast path for one variable.
+  /// Fast path for one variable (ignored by expressions without variables).
   double at(double v) const;
   const std::string& text() const { return text_; }
   /// True when the text references variable number `i`.

@@ -39,7 +39,14 @@ bool Tag::has(const std::string& a) const { return raw(a) != nullptr; }
 
 std::string Tag::str(const std::string& a) const {
   const char* v = raw(a);
-  if (!v) fail(a, "required attribute is missing");
+  if (!v) {
+    // A misspelt attribute is the usual cause: point at the closest unknown one.
+    std::vector<std::string> unknown;
+    for (const tinyxml2::XMLAttribute* at = e_->FirstAttribute(); at; at = at->Next())
+      if (!known_.count(at->Name())) unknown.push_back(at->Name());
+    const std::string near = nearestName(a, unknown);
+    fail(a, "required attribute is missing" + (near.empty() ? "" : " (is '" + near + "' a misspelling?)"));
+  }
   return v;
 }
 
