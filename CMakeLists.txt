@@ -13,8 +13,18 @@ option(SLIDEBEAM_BENCH "Build the Google Benchmark programs" ON)
 option(SLIDEBEAM_ASAN "Build with AddressSanitizer" OFF)
 option(SLIDEBEAM_UBSAN "Build with UndefinedBehaviorSanitizer" OFF)
 option(SLIDEBEAM_FUZZ "Build the libFuzzer scene-loader target (clang only)" OFF)
+# The binaries are built and run on the same machine (README commands, CI), so the
+# compiler may use every instruction the build CPU has (AVX2/FMA on this machine kind).
+option(SLIDEBEAM_NATIVE "Optimize for the build machine's CPU (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(SLIDEBEAM_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SLIDEBEAM_HAS_MARCH_NATIVE)
+  if(SLIDEBEAM_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 if(SLIDEBEAM_ASAN)
   add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address)

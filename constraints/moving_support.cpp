@@ -42,7 +42,7 @@ void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
   blocks_.clear();
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     pts_.push_back(PointOnFrame::make(beam_, node_, domain_, frame_, dofs.multIndex(mult0_ + static_cast<int>(r))));
-    blocks_.push_back(pattern.addBlock(pts_.back().idx));
+    blocks_.push_back(pattern.addBlock(pts_.back().idx, shapeFor(frame_)));
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include "constraints/frame.h"
 #include "core/dof_map.h"
+#include "core/sparse_assembler.h"
 #include "elements/sliding_beam2d.h"
 
 namespace slidebeam {
@@ -74,6 +75,12 @@ void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kin
 }
 
 }  // namespace kernels
+
+/// Rows against a ground frame are linear in the coordinates (no geometric stiffness):
+/// only the gradient row and column enter the matrix.
+inline SparseAssembler::Shape shapeFor(const FrameSpec& F) {
+  return F.onBody() ? SparseAssembler::Shape::Dense : SparseAssembler::Shape::Arrow;
+}
 
 /// Kernel object for rowResidual / rowJacobian.
 struct PointOnFrameRow {

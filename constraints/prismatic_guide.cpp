@@ -54,13 +54,13 @@ void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
   int m = mult0_;
   for (int node : nodes_) {
     trans_.push_back(PointOnFrame::make(beam_, node, domain_, frame_, dofs.multIndex(m++)));
-    transBlocks_.push_back(pattern.addBlock(trans_.back().idx));
+    transBlocks_.push_back(pattern.addBlock(trans_.back().idx, shapeFor(frame_)));
   }
   axial_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, dofs.multIndex(m++));
-  axialBlock_ = pattern.addBlock(axial_.idx);
+  axialBlock_ = pattern.addBlock(axial_.idx, shapeFor(frame_));
   if (opt_.fixRotation) {
     rot_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, dofs.multIndex(m++));
-    rotBlock_ = pattern.addBlock(rot_.idx);
+    rotBlock_ = pattern.addBlock(rot_.idx, shapeFor(frame_));
   }
   // Guide normal in the beam frame (ground frames; body frames: see addResidual).
   const auto ab = beam_.toBeamFrame(std::cos(frame_.angle), std::sin(frame_.angle));

@@ -10,28 +10,34 @@ int Drawing::addPoint(double x, double y) {
   return numPoints() - 1;
 }
 
-int Drawing::addCell(CellType type, std::vector<int> points) {
+int Drawing::addCell(CellType type, std::initializer_list<int> points) {
   for (int p : points) require(p >= 0 && p < numPoints(), "Drawing::addCell: bad point index");
   cellType_.push_back(type);
-  cells_.push_back(std::move(points));
+  conn_.insert(conn_.end(), points.begin(), points.end());
+  offsets_.push_back(static_cast<int>(conn_.size()));
   return numCells() - 1;
 }
 
-void Drawing::set(std::map<std::string, Array>& m, const std::string& name, int i,
-                  std::initializer_list<double> v) {
-  Array& a = m[name];
-  const int nc = static_cast<int>(v.size());
-  if (a.data.empty()) a.components = nc;
-  require(a.components == nc, "Drawing: array '" + name + "' component count mismatch");
-  if (static_cast<int>(a.data.size()) < (i + 1) * nc) a.data.resize((i + 1) * nc, 0.0);
-  std::copy(v.begin(), v.end(), a.data.begin() + i * nc);
+Drawing::Array* Drawing::handle(std::map<std::string, Array>& m, const std::string& name, int components) {
+  auto [it, inserted] = m.try_emplace(name);
+  Array& a = it->second;
+  if (inserted || a.data.empty()) a.components = components;
+  require(a.components == components, "Drawing: array '" + name + "' component count mismatch");
+  return &a;
+}
+
+void Drawing::set(Array* a, int i, std::initializer_list<double> v) {
+  const int nc = a->components;
+  require(static_cast<int>(v.size()) == nc, "Drawing: wrong number of components");
+  if (static_cast<int>(a->data.size()) < (i + 1) * nc) a->data.resize((i + 1) * nc, 0.0);
+  std::copy(v.begin(), v.end(), a->data.begin() + static_cast<std::ptrdiff_t>(i) * nc);
 }
 
 void Drawing::setPoint(const std::string& array, int point, std::initializer_list<double> v) {
-  set(pointData_, array, point, v);
+  set(handle(pointData_, array, static_cast<int>(v.size())), point, v);
 }
 void Drawing::setCell(const std::string& array, int cell, std::initializer_list<double> v) {
-  set(cellData_, array, cell, v);
+  set(handle(cellData_, array, static_cast<int>(v.size())), cell, v);
 }
 
 std::map<std::string, Drawing::Array> Drawing::padded(const std::map<std::string, Array>& m, int n) {

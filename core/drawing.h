@@ -18,28 +18,33 @@ class Drawing {
   /// Adds a point at (x, y) [m] in the global frame; returns its index.
   int addPoint(double x, double y);
   /// Adds a cell on existing points; returns its index.
-  int addCell(CellType type, std::vector<int> points);
+  int addCell(CellType type, std::initializer_list<int> points);
   /// Sets a point-data value (all arrays default to 0 where not set).
   void setPoint(const std::string& array, int point, std::initializer_list<double> v);
   void setCell(const std::string& array, int cell, std::initializer_list<double> v);
+  /// Handles for hot loops: look an array up once, then set values by handle.
+  Array* pointArray(const std::string& name, int components) { return handle(pointData_, name, components); }
+  Array* cellArray(const std::string& name, int components) { return handle(cellData_, name, components); }
+  static void set(Array* a, int i, std::initializer_list<double> v);
 
   int numPoints() const { return static_cast<int>(x_.size()); }
   int numCells() const { return static_cast<int>(cellType_.size()); }
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
   const std::vector<CellType>& cellTypes() const { return cellType_; }
-  const std::vector<std::vector<int>>& cells() const { return cells_; }
+  /// Points of cell c: connectivity()[cellOffsets()[c] .. cellOffsets()[c+1]).
+  const std::vector<int>& connectivity() const { return conn_; }
+  const std::vector<int>& cellOffsets() const { return offsets_; }
   /// Arrays padded with zeros to the current point/cell counts.
   std::map<std::string, Array> pointArrays() const { return padded(pointData_, numPoints()); }
   std::map<std::string, Array> cellArrays() const { return padded(cellData_, numCells()); }
 
  private:
-  static void set(std::map<std::string, Array>& m, const std::string& name, int i,
-                  std::initializer_list<double> v);
+  static Array* handle(std::map<std::string, Array>& m, const std::string& name, int components);
   static std::map<std::string, Array> padded(const std::map<std::string, Array>& m, int n);
   std::vector<double> x_, y_;
   std::vector<CellType> cellType_;
-  std::vector<std::vector<int>> cells_;
+  std::vector<int> conn_, offsets_{0};
   std::map<std::string, Array> pointData_, cellData_;
 };
 

@@ -9,7 +9,7 @@
 #include "core/csv_writer.h"
 #include "core/energy_account.h"
 #include "core/sensor.h"
-#include "core/vtk_writer.h"
+#include "core/vtk_series_writer.h"
 
 namespace slidebeam {
 

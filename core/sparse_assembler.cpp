@@ -12,15 +12,22 @@ double CscMatrix::coeff(int i, int j) const {
   return (it != e && *it == i) ? values[it - rowIdx.begin()] : 0.0;
 }
 
-BlockId SparseAssembler::addBlock(std::span<const int> indices) {
+BlockId SparseAssembler::addBlock(std::span<const int> indices, Shape shape) {
   require(!finalized_, "SparseAssembler::addBlock after finalize()");
   const int n = static_cast<int>(indices.size());
   blockStart_.push_back(static_cast<int>(blockIdx_.size()));
   blockDim_.push_back(n);
+  blockShape_.push_back(shape);
   blockIdx_.insert(blockIdx_.end(), indices.begin(), indices.end());
   BlockId b{nSlots_, n};
   nSlots_ += n * n;
   return b;
+}
+
+bool SparseAssembler::inShape(std::size_t k, int r, int c) const {
+  if (blockShape_[k] == Shape::Dense) return true;
+  const int last = blockDim_[k] - 1;
+  return r == last || c == last;
 }
 
 void SparseAssembler::finalize() {
@@ -34,7 +41,7 @@ void SparseAssembler::finalize() {
     for (int c = 0; c < nb; ++c) {
       if (idx[c] < 0 || idx[c] >= n_) continue;
       for (int r = 0; r < nb; ++r)
-        if (idx[r] >= 0 && idx[r] < n_) cols[idx[c]].push_back(idx[r]);
+        if (idx[r] >= 0 && idx[r] < n_ && inShape(k, r, c)) cols[idx[c]].push_back(idx[r]);
     }
   }
   A_.n = n_;
@@ -57,7 +64,7 @@ void SparseAssembler::finalize() {
     for (int c = 0; c < nb; ++c)
       for (int r = 0; r < nb; ++r) {
         const int i = idx[r], j = idx[c];
-        if (i < 0 || j < 0 || i >= n_ || j >= n_) { slots_.push_back(-1); continue; }
+        if (i < 0 || j < 0 || i >= n_ || j >= n_ || !inShape(k, r, c)) { slots_.push_back(-1); continue; }
         auto beg = A_.rowIdx.begin() + A_.colPtr[j], end = A_.rowIdx.begin() + A_.colPtr[j + 1];
         slots_.push_back(static_cast<int>(std::lower_bound(beg, end, i) - A_.rowIdx.begin()));
       }

@@ -30,9 +30,13 @@ class SparseAssembler {
  public:
   /// Starts a pattern for a system of `nUnknowns` equations.
   explicit SparseAssembler(int nUnknowns = 0) : n_(nUnknowns) {}
-  /// Declares a dense block coupling all `indices` (unified indices; those >= nUnknowns
-  /// are ignored in the matrix). Must precede finalize().
-  BlockId addBlock(std::span<const int> indices);
+  /// Which entries of a block may be non-zero: all, or only the last row and column
+  /// (a linear constraint: gradient row, its transpose, no coordinate–coordinate part).
+  enum class Shape { Dense, Arrow };
+  /// Declares a block coupling `indices` (unified indices; those >= nUnknowns or < 0 are
+  /// ignored). Local matrices passed to add() are always dense n×n; entries outside the
+  /// shape are dropped. Must precede finalize().
+  BlockId addBlock(std::span<const int> indices, Shape shape = Shape::Dense);
   /// Also reserve the diagonal (so that a structurally empty row is still present).
   void finalize();
 
@@ -50,9 +54,11 @@ class SparseAssembler {
   int nUnknowns() const { return n_; }
 
  private:
+  bool inShape(std::size_t block, int r, int c) const;
   int n_;
   std::vector<int> blockIdx_;  // flattened index lists of all blocks
   std::vector<int> blockStart_, blockDim_;
+  std::vector<Shape> blockShape_;
   int nSlots_ = 0;
   std::vector<int> slots_;
   CscMatrix A_;

@@ -83,8 +83,9 @@ void System::draw(const Eval& e, Drawing& d) const {
   for (std::size_t k = 0; k < components_.size(); ++k) {
     const int firstCell = d.numCells(), firstPoint = d.numPoints();
     components_[k]->draw(e, d);
-    for (int c = firstCell; c < d.numCells(); ++c) d.setCell("object", c, {static_cast<double>(k)});
-    for (int p = firstPoint; p < d.numPoints(); ++p) d.setPoint("object", p, {static_cast<double>(k)});
+    Drawing::Array *oc = d.cellArray("object", 1), *op = d.pointArray("object", 1);
+    for (int c = firstCell; c < d.numCells(); ++c) Drawing::set(oc, c, {static_cast<double>(k)});
+    for (int p = firstPoint; p < d.numPoints(); ++p) Drawing::set(op, p, {static_cast<double>(k)});
   }
 }
 

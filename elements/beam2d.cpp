@@ -110,37 +110,40 @@ std::string Beam2D::coordinateLabel(int i) const {
 
 void Beam2D::draw(const Eval& e, Drawing& d) const {
   std::vector<int> pt(nodes_.size());
-  std::vector<std::array<double, 3>> force(nodes_.size(), {0, 0, 0});
+  std::vector<std::array<double, 3>> nodal(nodes_.size(), {0, 0, 0}), cell(elements_.size());
   std::vector<int> count(nodes_.size(), 0);
   for (int el = 0; el < numElements(); ++el) {
-    const auto f = sectionForces(el, e);
+    cell[el] = sectionForces(el, e);
     for (int n : {elements_[el].a, elements_[el].b}) {
-      for (int k = 0; k < 3; ++k) force[n][k] += f[k];
+      for (int k = 0; k < 3; ++k) nodal[n][k] += cell[el][k];
       ++count[n];
     }
   }
+  using A = Drawing::Array;
+  A *disp = d.pointArray("displacement", 3), *rot = d.pointArray("rotation", 1), *X = d.pointArray("X", 1),
+    *xi = d.pointArray("xi", 1), *N = d.pointArray("N", 1), *Q = d.pointArray("Q", 1), *M = d.pointArray("M", 1);
   for (int n = 0; n < numNodes(); ++n) {
     const double u1 = e.z[index(n, 0)], u2 = e.z[index(n, 1)], th = e.z[index(n, 2)];
     const auto p = position(nodes_[n].xi, u1, u2, e);
     const auto ug = toGlobal(u1, u2);
     pt[n] = d.addPoint(p[0], p[1]);
-    d.setPoint("displacement", pt[n], {ug[0], ug[1], 0.0});
-    d.setPoint("rotation", pt[n], {th});
-    d.setPoint("X", pt[n], {materialCoordinate(nodes_[n].xi, e)});
-    d.setPoint("xi", pt[n], {nodes_[n].xi});
     const double c = std::max(1, count[n]);
-    d.setPoint("N", pt[n], {force[n][0] / c});
-    d.setPoint("Q", pt[n], {force[n][1] / c});
-    d.setPoint("M", pt[n], {force[n][2] / c});
+    Drawing::set(disp, pt[n], {ug[0], ug[1], 0.0});
+    Drawing::set(rot, pt[n], {th});
+    Drawing::set(X, pt[n], {materialCoordinate(nodes_[n].xi, e)});
+    Drawing::set(xi, pt[n], {nodes_[n].xi});
+    Drawing::set(N, pt[n], {nodal[n][0] / c});
+    Drawing::set(Q, pt[n], {nodal[n][1] / c});
+    Drawing::set(M, pt[n], {nodal[n][2] / c});
   }
+  A *cN = d.cellArray("N", 1), *cQ = d.cellArray("Q", 1), *cM = d.cellArray("M", 1), *dom = d.cellArray("domain", 1);
   for (int el = 0; el < numElements(); ++el) {
-    const int cell = d.addCell(Drawing::CellType::Line, {pt[elements_[el].a], pt[elements_[el].b]});
-    const auto f = sectionForces(el, e);
-    d.setCell("N", cell, {f[0]});
-    d.setCell("Q", cell, {f[1]});
-    d.setCell("M", cell, {f[2]});
-    d.setCell("domain", cell, {static_cast<double>(elements_[el].domain)});
-    drawCellData(el, cell, d);
+    const int c = d.addCell(Drawing::CellType::Line, {pt[elements_[el].a], pt[elements_[el].b]});
+    Drawing::set(cN, c, {cell[el][0]});
+    Drawing::set(cQ, c, {cell[el][1]});
+    Drawing::set(cM, c, {cell[el][2]});
+    Drawing::set(dom, c, {static_cast<double>(elements_[el].domain)});
+    drawCellData(el, c, d);
   }
 }
 

@@ -18,19 +18,31 @@ namespace slidebeam::kernels {
 /// t1 = (cos φ, sin φ), φ = β + θ_mid. Energy W = ½ (h/J) (EA ε² + GA γ² + EI κ²).
 /// Outputs: f = ∂W/∂q (6), W, and lW = l·∂W/∂l (P-151), so that ∂W/∂X_{i+1} = lW/l.
 template <class S>
+inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta, double cb, double sb, const S* q,
+                                 const S& J, const S& hl, S* f, S& W, S& lW);
+
+template <class S>
 void internalForces(const BeamSection& p, double h, double beta, double cb, double sb, const S* q,
                     const S& J, S* f, S& W, S& lW) {
+  internalForcesScaled(p, 1.0 / h, beta, cb, sb, q, J, S(h / J), f, W, lW);
+}
+
+/// The same with 1/h and the current element length hl = h/J precomputed (the hot path
+/// avoids divisions).
+template <class S>
+inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta, double cb, double sb, const S* q,
+                                 const S& J, const S& hl, S* f, S& W, S& lW) {
   using std::cos;
   using std::sin;
-  const S g0 = J * (q[3] - q[0]) / h, g1 = J * (q[4] - q[1]) / h;  // ∂u/∂X
-  const S kap = J * (q[5] - q[2]) / h;
+  const S Jh = J * inv_h;
+  const S g0 = Jh * (q[3] - q[0]), g1 = Jh * (q[4] - q[1]);  // ∂u/∂X
+  const S kap = Jh * (q[5] - q[2]);
   const S phi = beta + 0.5 * (q[2] + q[5]);
   const S c = cos(phi), s = sin(phi);
   const S r0 = cb + g0, r1 = sb + g1;
   const S eps = c * r0 + s * r1 - 1.0;
   const S gam = -s * r0 + c * r1;
   const S N = p.EA * eps, Q = p.GA * gam, M = p.EI * kap;
-  const S hl = h / J;  // current material length of the element
   const S F0 = N * c - Q * s, F1 = N * s + Q * c;  // section force N t1 + Q t2
   const S mth = 0.5 * hl * (N * gam - Q * (1.0 + eps));
   f[0] = -F0;

@@ -8,26 +8,38 @@ SlidingElementConstants SlidingElementConstants::make(double xa, double xb, doub
   SlidingElementConstants E{};
   E.h = xb - xa;
   E.l0 = xi_i1 - xi_i;
-  const double h = E.h, dn[2] = {-1.0 / h, 1.0 / h};
-  for (double* A : {E.m, E.v, E.w, E.r, E.s, E.t})
-    for (int k = 0; k < 4; ++k) A[k] = 0;
+  E.inv_h = 1.0 / E.h;
+  E.inv_l0 = 1.0 / E.l0;
+  E.pv[0] = E.pv[1] = E.pw[0] = E.pw[1] = 0;
   // 2-point Gauss is exact: every integrand is at most quadratic in ξ.
   const double g = 0.5 / std::sqrt(3.0);
   for (double gp : {0.5 - g, 0.5 + g}) {
-    const double xi = xa + gp * h, wt = 0.5 * h;
+    const double xi = xa + gp * E.h, wt = 0.5 * E.h;
     const double n[2] = {1.0 - gp, gp};
     const double ci = xi_i - xi, ci1 = xi_i1 - xi;
-    for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k) {
-        E.m[2 * j + k] += wt * n[j] * n[k];
-        E.v[2 * j + k] += wt * n[j] * dn[k] * ci;
-        E.w[2 * j + k] += wt * n[j] * dn[k] * ci1;
-        E.r[2 * j + k] += wt * dn[j] * dn[k] * ci * ci;
-        E.s[2 * j + k] += wt * dn[j] * dn[k] * ci * ci1;
-        E.t[2 * j + k] += wt * dn[j] * dn[k] * ci1 * ci1;
-      }
+    for (int j = 0; j < 2; ++j) {
+      E.pv[j] += wt * n[j] * ci;
+      E.pw[j] += wt * n[j] * ci1;
+    }
+    E.cr += wt * ci * ci;
+    E.cs += wt * ci * ci1;
+    E.ct += wt * ci1 * ci1;
   }
   return E;
+}
+
+void SlidingElementConstants::matrices(double m[4], double v[4], double w[4], double r[4], double s[4],
+                                       double t[4]) const {
+  const double dn[2] = {-1.0 / h, 1.0 / h};
+  for (int j = 0; j < 2; ++j)
+    for (int k = 0; k < 2; ++k) {
+      m[2 * j + k] = h / 6.0 * (j == k ? 2.0 : 1.0);
+      v[2 * j + k] = pv[j] * dn[k];
+      w[2 * j + k] = pw[j] * dn[k];
+      r[2 * j + k] = cr * dn[j] * dn[k];
+      s[2 * j + k] = cs * dn[j] * dn[k];
+      t[2 * j + k] = ct * dn[j] * dn[k];
+    }
 }
 
 }  // namespace slidebeam

@@ -5,15 +5,25 @@
 
 namespace slidebeam {
 
-/// Constant element matrices (P-127..132). Each is (A ⊗ Iρ) with a 2×2 nodal matrix A,
-/// stored row-major; integrated exactly by 2-point Gauss once at set-up.
+/// Constant element matrices (P-127..132) in factored form. With linear shape functions
+/// N' = n'ᵀ ⊗ I, n' = (−1, 1)/h, is constant, so every matrix is a Kronecker product with
+/// Iρ = diag(ρA, ρA, ρI) of a 2×2 nodal matrix of rank ≤ 2:
+///   M = m ⊗ Iρ,  m = (h/6)[[2,1],[1,2]]
+///   V = (p_v n'ᵀ) ⊗ Iρ,  p_v = ∫ n (ξ_i − ξ) dξ;   W = (p_w n'ᵀ) ⊗ Iρ,  p_w = ∫ n (ξ_{i+1} − ξ) dξ
+///   R, S, T = c_{r,s,t} (n' n'ᵀ) ⊗ Iρ,  c_r = ∫ (ξ_i − ξ)², c_s = ∫ (ξ_i − ξ)(ξ_{i+1} − ξ), c_t = ∫ (ξ_{i+1} − ξ)²
+/// (integrated exactly by 2-point Gauss once at set-up). So V q = p_v ⊗ Iρ g with the
+/// element slope g = Δq/h, and qᵀRq = c_r gᵀ Iρ g: a residual costs O(1) per component.
 struct SlidingElementConstants {
   double h = 0;   ///< element ξ-length [m]
   double l0 = 0;  ///< domain reference length ξ_{i+1} − ξ_i [m]
-  double m[4], v[4], w[4], r[4], s[4], t[4];
+  double inv_h = 0, inv_l0 = 0;
+  double pv[2], pw[2];
+  double cr = 0, cs = 0, ct = 0;
 
   /// Element [xa, xb] inside domain [xi_i, xi_i1].
   static SlidingElementConstants make(double xa, double xb, double xi_i, double xi_i1);
+  /// The full 2×2 nodal matrices (row-major), for tests and documentation.
+  void matrices(double m[4], double v[4], double w[4], double r[4], double s[4], double t[4]) const;
 };
 
 /// Transport terms that tests may switch off, to show that the tests would catch
@@ -27,6 +37,8 @@ namespace kernels {
 
 /// Exact Euler–Lagrange residual of one sliding element (formulation.md §4, r_q, r_a,
 /// r_b), including internal forces. Q = (q(6), a, b) with rates and accelerations.
+/// Written with the factored constants: per component c, g_c = Δq_c/h, ġ_c = Δq̇_c/h and
+/// the nodal projections P_v(x) = p_v·x, P_w(x) = p_w·x.
 template <class S>
 void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, const double* irho,
                      const S* Q, const S* Qd, const S* Qdd, S* r, unsigned omit = 0) {
@@ -34,73 +46,70 @@ void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, con
   const S* qd = Qd;
   const S* qdd = Qdd;
   const S &a = Q[6], &b = Q[7], &ad = Qd[6], &bd = Qd[7], &add = Qdd[6], &bdd = Qdd[7];
-  const double l0 = E.l0;
+  const double l0 = E.l0, h = E.h, nb = E.inv_h, inv_l0 = E.inv_l0;  // n' = (−nb, nb)
   const S l = a - b, ld = ad - bd;
-  S Mqd[6], Vq[6], Wq[6], Rq[6], Sq[6], Tq[6];
-  for (int i = 0; i < 6; ++i) Mqd[i] = Vq[i] = Wq[i] = Rq[i] = Sq[i] = Tq[i] = 0.0 * q[0];
-  const double one = 1.0;
-  kronAdd(E.m, irho, one, qd, Mqd);
-  kronAdd(E.v, irho, one, q, Vq);
-  kronAdd(E.w, irho, one, q, Wq);
-  kronAdd(E.r, irho, one, q, Rq);
-  kronAdd(E.s, irho, one, q, Sq);
-  kronAdd(E.t, irho, one, q, Tq);
-  S rhoR = 0.0 * q[0], rhoS = rhoR, rhoT = rhoR;
-  for (int i = 0; i < 6; ++i) {
-    rhoR += q[i] * Rq[i];
-    rhoS += q[i] * Sq[i];
-    rhoT += q[i] * Tq[i];
+  const S inv_l = 1.0 / l;  // the only division
+  const S inv_l0l = inv_l0 * inv_l;
+  const bool stretchRate = !(omit & kOmitStretchRate), coriolis = !(omit & kOmitCoriolis);
+  // Coefficient of n' g in r_q: −(ȧ² c_r − 2ȧḃ c_s + ḃ² c_t)/(l0 l).
+  const S kR = -(ad * ad * E.cr - 2.0 * ad * bd * E.cs + bd * bd * E.ct) * inv_l0l;
+  S K = 0.0 * a, Kd = K, qddV = K, qddW = K, qdVqd = K, qdWqd = K, qdMqd = K;
+  for (int c = 0; c < 3; ++c) {
+    const double I = irho[c];
+    const S g = (q[3 + c] - q[c]) * nb, gd = (qd[3 + c] - qd[c]) * nb;
+    const S Pvd = E.pv[0] * qd[c] + E.pv[1] * qd[3 + c], Pwd = E.pw[0] * qd[c] + E.pw[1] * qd[3 + c];
+    const S mqd0 = h / 6.0 * (2.0 * qd[c] + qd[3 + c]), mqd1 = h / 6.0 * (qd[c] + 2.0 * qd[3 + c]);
+    const S mqdd0 = h / 6.0 * (2.0 * qdd[c] + qdd[3 + c]), mqdd1 = h / 6.0 * (qdd[c] + 2.0 * qdd[3 + c]);
+    // r_q = (l/l0) M q̈ + (ä Vq − b̈ Wq)/l0 + (l̇/l0) M q̇ + [ȧ(V−Vᵀ) − ḃ(W−Wᵀ)] q̇/l0 − (ȧ²R − 2ȧḃS + ḃ²T) q/(l0 l)
+    S r0 = l * inv_l0 * mqdd0 + (add * E.pv[0] - bdd * E.pw[0]) * g * inv_l0 - kR * nb * g;
+    S r1 = l * inv_l0 * mqdd1 + (add * E.pv[1] - bdd * E.pw[1]) * g * inv_l0 + kR * nb * g;
+    if (stretchRate) {
+      r0 += ld * inv_l0 * mqd0;
+      r1 += ld * inv_l0 * mqd1;
+    }
+    if (coriolis) {  // (V − Vᵀ) q̇ = p_v ġ − n' (p_v·q̇)
+      r0 += (ad * (E.pv[0] * gd + nb * Pvd) - bd * (E.pw[0] * gd + nb * Pwd)) * inv_l0;
+      r1 += (ad * (E.pv[1] * gd - nb * Pvd) - bd * (E.pw[1] * gd - nb * Pwd)) * inv_l0;
+    }
+    r[c] += I * r0;
+    r[3 + c] += I * r1;
+    // Scalars of r_a, r_b.
+    K += I * g * g;                                              // ρR = c_r K, ρS = c_s K, ρT = c_t K
+    Kd += I * gd * g;                                            // q̇ᵀRq = c_r Kd, ...
+    qddV += I * (E.pv[0] * qdd[c] + E.pv[1] * qdd[3 + c]) * g;   // q̈ᵀ V q
+    qddW += I * (E.pw[0] * qdd[c] + E.pw[1] * qdd[3 + c]) * g;   // q̈ᵀ W q
+    qdVqd += I * Pvd * gd;                                       // q̇ᵀ V q̇
+    qdWqd += I * Pwd * gd;                                       // q̇ᵀ W q̇
+    qdMqd += I * (qd[c] * mqd0 + qd[3 + c] * mqd1);              // q̇ᵀ M q̇
   }
-  // r_q
-  S rq[6];
-  for (int i = 0; i < 6; ++i) rq[i] = (add * Vq[i] - bdd * Wq[i]) / l0 - (ad * ad * Rq[i] - 2.0 * ad * bd * Sq[i] + bd * bd * Tq[i]) / (l0 * l);
-  kronAdd(E.m, irho, S(l / l0), qdd, rq);
-  if (!(omit & kOmitStretchRate))
-    for (int i = 0; i < 6; ++i) rq[i] += ld / l0 * Mqd[i];
-  if (!(omit & kOmitCoriolis)) {
-    // (V − Vᵀ) and (W − Wᵀ) are antisymmetric: only the off-diagonal nodal entries remain.
-    const double dv[4] = {0, E.v[1] - E.v[2], E.v[2] - E.v[1], 0};
-    const double dw[4] = {0, E.w[1] - E.w[2], E.w[2] - E.w[1], 0};
-    kronAdd(dv, irho, S(ad / l0), qd, rq);
-    kronAdd(dw, irho, S(-bd / l0), qd, rq);
-  }
-  // Internal forces, J = l0/l.
+  // Internal forces, J = l0/l, current element length h l/l0.
   S f[6], W, lW;
-  const S J = l0 / l;
-  internalForces(p, E.h, 0.0, 1.0, 0.0, q, J, f, W, lW);
-  for (int i = 0; i < 6; ++i) r[i] += rq[i] + f[i];
-  // r_a, r_b
-  S qddVq = 0.0 * q[0], qddWq = qddVq;
-  for (int i = 0; i < 6; ++i) {
-    qddVq += qdd[i] * Vq[i];
-    qddWq += qdd[i] * Wq[i];
-  }
-  const S qdVqd = kronForm(qd, E.v, irho, qd), qdWqd = kronForm(qd, E.w, irho, qd);
-  S qdMqd = 0.0 * q[0], qdRq = qdMqd, qdSq = qdMqd, qdTq = qdMqd;
-  for (int i = 0; i < 6; ++i) {
-    qdMqd += qd[i] * Mqd[i];
-    qdRq += qd[i] * Rq[i];
-    qdSq += qd[i] * Sq[i];
-    qdTq += qd[i] * Tq[i];
-  }
-  const S ll = l0 * l, lll = l0 * l * l;
-  r[6] += qddVq / l0 + (rhoR * add - rhoS * bdd) / ll + (qdVqd - 0.5 * qdMqd) / l0 +
-          2.0 * (ad * qdRq - bd * qdSq) / ll +
-          ((ad * bd - 0.5 * ad * ad) * rhoR - bd * bd * rhoS + 0.5 * bd * bd * rhoT) / lll + lW / l;
-  r[7] += -qddWq / l0 + (rhoT * bdd - rhoS * add) / ll - (qdWqd - 0.5 * qdMqd) / l0 +
-          2.0 * (bd * qdTq - ad * qdSq) / ll +
-          (-0.5 * ad * ad * rhoR + ad * ad * rhoS + (0.5 * bd * bd - ad * bd) * rhoT) / lll - lW / l;
+  internalForcesScaled(p, nb, 0.0, 1.0, 0.0, q, S(l0 * inv_l), S(h * l * inv_l0), f, W, lW);
+  for (int i = 0; i < 6; ++i) r[i] += f[i];
+  const S rR = E.cr * K, rS = E.cs * K, rT = E.ct * K;
+  const S inv_lll = inv_l0l * inv_l;
+  r[6] += qddV * inv_l0 + (rR * add - rS * bdd) * inv_l0l + (qdVqd - 0.5 * qdMqd) * inv_l0 +
+          2.0 * (ad * E.cr - bd * E.cs) * Kd * inv_l0l +
+          ((ad * bd - 0.5 * ad * ad) * rR - bd * bd * rS + 0.5 * bd * bd * rT) * inv_lll + lW * inv_l;
+  r[7] += -qddW * inv_l0 + (rT * bdd - rS * add) * inv_l0l - (qdWqd - 0.5 * qdMqd) * inv_l0 +
+          2.0 * (bd * E.ct - ad * E.cs) * Kd * inv_l0l +
+          (-0.5 * ad * ad * rR + ad * ad * rS + (0.5 * bd * bd - ad * bd) * rT) * inv_lll - lW * inv_l;
 }
 
 /// Kinetic energy T_e = ½ Q̇ᵀ M_aug Q̇ (P-141) [J].
 inline double slidingKinetic(const SlidingElementConstants& E, const double* irho, const double* Q,
                              const double* Qd) {
   const double *q = Q, *qd = Qd;
-  const double l = Q[6] - Q[7], ad = Qd[6], bd = Qd[7];
-  const double qdMqd = kronForm(qd, E.m, irho, qd), qdVq = kronForm(qd, E.v, irho, q),
-               qdWq = kronForm(qd, E.w, irho, q), rR = kronForm(q, E.r, irho, q),
-               rS = kronForm(q, E.s, irho, q), rT = kronForm(q, E.t, irho, q);
-  return (l * qdMqd + 2.0 * (ad * qdVq - bd * qdWq) + (ad * ad * rR - 2.0 * ad * bd * rS + bd * bd * rT) / l) /
+  const double l = Q[6] - Q[7], ad = Qd[6], bd = Qd[7], nb = 1.0 / E.h;
+  double qdMqd = 0, qdVq = 0, qdWq = 0, K = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double g = (q[3 + c] - q[c]) * nb;
+    qdMqd += irho[c] * E.h / 6.0 * (2 * qd[c] * qd[c] + 2 * qd[c] * qd[3 + c] + 2 * qd[3 + c] * qd[3 + c]);
+    qdVq += irho[c] * (E.pv[0] * qd[c] + E.pv[1] * qd[3 + c]) * g;
+    qdWq += irho[c] * (E.pw[0] * qd[c] + E.pw[1] * qd[3 + c]) * g;
+    K += irho[c] * g * g;
+  }
+  return (l * qdMqd + 2.0 * (ad * qdVq - bd * qdWq) + (ad * ad * E.cr - 2.0 * ad * bd * E.cs + bd * bd * E.ct) * K / l) /
          (2.0 * E.l0);
 }
 

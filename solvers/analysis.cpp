@@ -95,6 +95,7 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   if ((tEnd - tStart) / o.dt > 1e8) t.fail("dt", "more than 1e8 steps");
   o.maxHalvings = t.integer("maxHalvings", 0, 0);
   o.newton.modified = t.choice("newton", {"modified", "full"}, "modified") == "modified";
+  o.newton.refreshRate = t.positive("refreshRate", o.newton.refreshRate);
   newtonOptions(t, o.newton);
   o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
   b.scene().analyses.push_back(std::make_unique<DynamicAnalysis>(o, tEnd));

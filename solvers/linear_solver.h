@@ -32,6 +32,11 @@ class LinearSolver {
   virtual void solve(double* b) = 0;
   /// Factorizations done so far.
   int factorizations() const { return count_; }
+  /// Entries of the L and U factors of the last factorization (fill-in studies).
+  struct FactorSize {
+    double nnzL = 0, nnzU = 0;
+  };
+  virtual FactorSize factorSize() const = 0;
 
  protected:
   int count_ = 0;

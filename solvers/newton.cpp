@@ -34,6 +34,7 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
   if (!opt_.modified || !haveMatrix_ || refreshNext_) refresh(p, x);
   else fresh_ = false;
   const Eigen::VectorXd x0 = x;
+  static const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
   // A stale matrix gets one retry from the start point with a fresh one.
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) {
@@ -49,30 +50,28 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       ++stats_.residuals;
       ++stats_.iterations;
       fail.iterations = it;
-      if (!r_.allFinite()) {
-        fail.reason = "the residual is not finite (NaN or Inf)";
-        fail.residual = std::numeric_limits<double>::infinity();
-        for (int i = 0; i < r_.size(); ++i)
-          if (!std::isfinite(r_[i])) { fail.worstIndex = i; break; }
-        return false;
-      }
       if (!opt_.modified && it > 1) refresh(p, x);
       dx_ = -r_;
       linear_->solve(dx_.data());
       const double n = norm(dx_, x, nq);
-      if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "  it %d |dx| %.3e |r| %.3e\n", it, n, r_.cwiseAbs().maxCoeff());
-      fail.increment = n;
-      fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
-      if (!std::isfinite(n)) {
-        fail.reason = "the Newton increment is not finite";
+      if (debug) std::fprintf(stderr, "  it %d |dx| %.3e |r| %.3e\n", it, n, r_.cwiseAbs().maxCoeff());
+      if (!std::isfinite(n)) {  // NaN or Inf in the residual propagates to the increment
+        fail.increment = n;
+        fail.residual = std::numeric_limits<double>::infinity();
+        fail.worstIndex = -1;
+        for (int i = 0; i < r_.size(); ++i)
+          if (!std::isfinite(r_[i])) { fail.worstIndex = i; break; }
+        fail.reason = fail.worstIndex >= 0 ? "the residual is not finite (NaN or Inf)" : "the Newton increment is not finite";
         return false;
       }
+      fail.increment = n;
       if (it > 1) {
         const double theta = n / prev;
         // A stale matrix that stops contracting is refreshed. With a fresh matrix Newton
         // may be non-monotone far from the solution: only late growth counts as divergence.
         if (theta >= 1.0 && (!fresh_ || it > 8)) {
           fail.reason = "Newton diverges (contraction rate " + std::to_string(theta) + ")";
+          fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
           restart = true;
           continue;
         }
@@ -89,8 +88,11 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       prev = n;
     }
     if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
-    if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
-    if (!restart) fail.reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
+    if (!restart) {
+      fail.reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
+      fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
+    }
+    if (debug) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
   }
   refreshNext_ = true;
   return false;

@@ -33,7 +33,10 @@ struct NewtonOptions {
   double rtol = 1e-10, atol = 1e-10;  ///< weights of the increment norm [m, rad]
   int maxIterations = 25;
   bool modified = true;       ///< reuse the iteration matrix while it contracts well
-  double refreshRate = 0.25;  ///< refactor for the next solve once θ exceeds this
+  /// Refactor for the next solve once θ exceeds this. Fresh matrices also leave less
+  /// iteration error in the accepted state, which improves the next predictor; 0.02 is
+  /// the measured optimum of the dynamic spaghetti (docs/performance.md).
+  double refreshRate = 0.02;
   /// Accept after the first iteration when (previous θ)·‖Δ₁‖ ≤ 1, as in RADAU5; apt for
   /// time steps, not for load steps (whose first increments vary a lot).
   bool trustPreviousRate = true;

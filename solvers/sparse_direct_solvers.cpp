@@ -5,6 +5,7 @@
 #include <umfpack.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "core/errors.h"
@@ -15,7 +16,7 @@ namespace {
 
 class KluSolver final : public LinearSolver {
  public:
-  KluSolver() { klu_defaults(&common_); }
+  KluSolver() { klu_defaults(&common_); }  // AMD ordering: COLAMD fills 10x more here
   ~KluSolver() override { release(); }
 
   void analyze(const CscMatrix& A) override {
@@ -45,6 +46,11 @@ class KluSolver final : public LinearSolver {
       if (num_) klu_free_numeric(&num_, &common_);
       throw SingularMatrix("the iteration matrix is singular", col);
     }
+  }
+
+  FactorSize factorSize() const override {
+    if (!num_) return {};
+    return {static_cast<double>(num_->lnz), static_cast<double>(num_->unz)};
   }
 
   void solve(double* b) override {
@@ -83,6 +89,13 @@ class UmfpackSolver final : public LinearSolver {
     ++count_;
     const int st = umfpack_di_numeric(A.colPtr.data(), A.rowIdx.data(), A.values.data(), sym_, &num_, control_, info_);
     if (st != UMFPACK_OK) throw SingularMatrix("the iteration matrix is singular (UMFPACK status " + std::to_string(st) + ")", -1);
+  }
+
+  FactorSize factorSize() const override {
+    if (!num_) return {};
+    int lnz, unz, nr, nc, nzud;
+    umfpack_di_get_lunz(&lnz, &unz, &nr, &nc, &nzud, num_);
+    return {static_cast<double>(lnz), static_cast<double>(unz)};
   }
 
   void solve(double* b) override {

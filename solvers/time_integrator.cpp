@@ -70,6 +70,7 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
     return J_;
   }
   const State& state() const { return x_; }
+  State& state() { return x_; }
 
  private:
   System& sys_;
@@ -133,18 +134,22 @@ bool TimeIntegrator::tryStep(State& s, double h, std::string& why) {
     return false;
   }
   p.setState(x);
-  const State& n = p.state();
+  State& n = p.state();
   if (!n.z.allFinite() || !n.zd.allFinite() || !n.zdd.allFinite()) {
     why = "the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h);
     return false;
   }
   acc_ = p.pseudoAcceleration();
-  s = n;
+  std::swap(s, n);
   return true;
 }
 
 void TimeIntegrator::advance(State& s, double h, int depth) {
   std::string why;
+  if (opt_.maxHalvings == 0) {  // no retry: no copy of the state needed
+    if (!tryStep(s, h, why)) throw NumericalError(why, s.t + h);
+    return;
+  }
   const State saved = s;
   const Eigen::VectorXd savedAcc = acc_;
   if (tryStep(s, h, why)) return;

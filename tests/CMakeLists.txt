@@ -5,7 +5,7 @@ add_library(slidebeam_test_support STATIC
 target_include_directories(slidebeam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slidebeam_test_support PUBLIC SLIDEBEAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SLIDEBEAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(slidebeam_test_support PUBLIC slidebeam_cli GTest::gtest)
+target_link_libraries(slidebeam_test_support PUBLIC slidebeam_cli slidebeam_vtk GTest::gtest)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/test_*.cpp)
 add_executable(unit_tests ${UNIT_SOURCES})

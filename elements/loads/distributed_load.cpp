@@ -6,19 +6,19 @@
 namespace slidebeam {
 namespace {
 
-// −∂W_ext/∂Q_e for one element, Q_e = (q(6), a, b); phi = l/l0 when stretched.
+// −∂W_ext/∂Q_e for one element of a sliding beam, Q_e = (q(6), a, b):
+// W_ext = (l/l0)(h/2) f·(q_a + q_b), l = a − b.
 template <class S>
-void elementLoad(const double* f, double h, double l0, bool stretched, double factor, const S* Q, S* r) {
-  const S phi = stretched ? S((Q[6] - Q[7]) / l0) : S(1.0 + 0.0 * Q[0]);
-  for (int c = 0; c < 3; ++c) {
-    r[c] -= factor * phi * 0.5 * h * f[c];
-    r[3 + c] -= factor * phi * 0.5 * h * f[c];
-  }
-  if (!stretched) return;
+void elementLoad(const double* f, double half, double inv_l0, double factor, const S* Q, S* r) {
+  const S phi = (Q[6] - Q[7]) * inv_l0;
   S w = 0.0 * Q[0];
-  for (int c = 0; c < 3; ++c) w += 0.5 * h * f[c] * (Q[c] + Q[3 + c]);
-  r[6] -= factor * w / l0;
-  r[7] += factor * w / l0;
+  for (int c = 0; c < 3; ++c) {
+    r[c] -= factor * phi * half * f[c];
+    r[3 + c] -= factor * phi * half * f[c];
+    w += half * f[c] * (Q[c] + Q[3 + c]);
+  }
+  r[6] -= factor * w * inv_l0;
+  r[7] += factor * w * inv_l0;
 }
 
 }  // namespace
@@ -33,31 +33,25 @@ DistributedLoad::DistributedLoad(std::string name, const Beam2D& beam, int first
   f_[2] = value[2];
 }
 
-void DistributedLoad::gatherElement(int e, const double* v, double* out) const {
-  const auto& el = beam_.element(e);
-  for (int c = 0; c < 3; ++c) {
-    out[c] = v[beam_.index(el.a, c)];
-    out[3 + c] = v[beam_.index(el.b, c)];
-  }
-  const auto st = beam_.stretch(e);
-  out[6] = st.ia >= 0 ? v[st.ia] : 0.0;
-  out[7] = st.ib >= 0 ? v[st.ib] : 0.0;
-}
-
 void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
   blocks_.clear();
   ends_.clear();
+  elems_.clear();
   for (int e = e0_; e <= e1_; ++e) {
     const auto& el = beam_.element(e);
     const auto st = beam_.stretch(e);
-    int ix[8];
+    Elem x;
     for (int c = 0; c < 3; ++c) {
-      ix[c] = beam_.index(el.a, c);
-      ix[3 + c] = beam_.index(el.b, c);
+      x.idx[c] = beam_.index(el.a, c);
+      x.idx[3 + c] = beam_.index(el.b, c);
     }
-    ix[6] = st.ia;
-    ix[7] = st.ib;
-    blocks_.push_back(pattern.addBlock(std::span<const int>(ix, st.ia >= 0 ? 8 : 6)));
+    x.idx[6] = st.ia;
+    x.idx[7] = st.ib;
+    x.half = 0.5 * el.h;
+    x.inv_l0 = st.ia >= 0 ? 1.0 / st.l0 : 0.0;
+    elems_.push_back(x);
+    // Only stretched elements have a tangent (constant nodal forces otherwise).
+    if (st.ia >= 0) blocks_.push_back(pattern.addBlock(x.idx));
   }
   // Range ends strictly inside a sliding beam: the boundary terms.
   auto addEnd = [&](int e, bool atEnd) {
@@ -79,40 +73,37 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
 void DistributedLoad::addResidual(const Eval& ev, double* r) const {
   const double s = factor(ev);
   if (s == 0.0) return;
-  double Q[8];
-  for (int e = e0_; e <= e1_; ++e) {
-    gatherElement(e, ev.z, Q);
-    const auto st = beam_.stretch(e);
-    const bool str = st.ia >= 0;
-    double re[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    elementLoad(f_, beam_.element(e).h, st.l0, str, s, Q, re);
-    const auto& el = beam_.element(e);
-    for (int c = 0; c < 3; ++c) {
-      r[beam_.index(el.a, c)] += re[c];
-      r[beam_.index(el.b, c)] += re[3 + c];
+  const double* z = ev.z;
+  for (const Elem& x : elems_) {
+    const int* ix = x.idx.data();
+    if (ix[6] < 0) {  // material element: nodal forces (h/2) f
+      for (int c = 0; c < 3; ++c) {
+        r[ix[c]] -= s * x.half * f_[c];
+        r[ix[3 + c]] -= s * x.half * f_[c];
+      }
+      continue;
     }
-    if (str) {
-      r[st.ia] += re[6];
-      r[st.ib] += re[7];
-    }
+    double Q[8], re[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (int i = 0; i < 8; ++i) Q[i] = z[ix[i]];
+    elementLoad(f_, x.half, x.inv_l0, s, Q, re);
+    for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
   }
   for (const EndTerm& t : ends_)
-    for (int c = 0; c < 3; ++c) r[t.iX] += t.sign * s * f_[c] * ev.z[t.node[c]];
+    for (int c = 0; c < 3; ++c) r[t.iX] += t.sign * s * f_[c] * z[t.node[c]];
 }
 
 void DistributedLoad::addJacobian(const Eval& ev, const JacobianCoefficients& jc, SparseAssembler& J) const {
   const double s = factor(ev);
   if (s == 0.0 || jc.k == 0.0) return;
   double Q[8], zero[8] = {0, 0, 0, 0, 0, 0, 0, 0}, Je[64];
-  for (int e = e0_; e <= e1_; ++e) {
-    const auto st = beam_.stretch(e);
-    if (st.ia < 0) continue;  // constant nodal forces: no tangent
-    gatherElement(e, ev.z, Q);
-    const double h = beam_.element(e).h, l0 = st.l0;
+  std::size_t b = 0;
+  for (const Elem& x : elems_) {
+    if (x.idx[6] < 0) continue;
+    for (int i = 0; i < 8; ++i) Q[i] = ev.z[x.idx[i]];
     localJacobian<8>(Q, zero, zero, jc, [&](const auto* q, const auto*, const auto*, auto* r) {
-      elementLoad(f_, h, l0, true, s, q, r);
+      elementLoad(f_, x.half, x.inv_l0, s, q, r);
     }, Je);
-    J.add(blocks_[e - e0_], Je);
+    J.add(blocks_[b++], Je);
   }
   for (const EndTerm& t : ends_) {
     double Jt[16] = {0};

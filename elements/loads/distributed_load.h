@@ -7,6 +7,8 @@
 // moving, so the range's ends get the terms r_{X_end} += f·Ũ(ξ_end), r_{X_start} −= f·Ũ(ξ_start)
 // that cancel the Leibniz part of δW (P-105..112). Over the whole beam they cancel pairwise.
 #pragma once
+#include <array>
+
 #include "elements/beam2d.h"
 #include "elements/loads/load.h"
 
@@ -29,8 +31,13 @@ class DistributedLoad final : public Load {
     double sign = 0;    ///< +1 at the range end, −1 at its start
     BlockId block;
   };
-  void gatherElement(int e, const double* v, double* out) const;
+  struct Elem {
+    std::array<int, 8> idx;  ///< (q(6), X_{i+1}, X_i); the last two -1 for material elements
+    double half;             ///< h/2
+    double inv_l0;           ///< 1/l0 (0 for material elements)
+  };
   const Beam2D& beam_;
+  std::vector<Elem> elems_;
   int e0_, e1_;
   double f_[3];  ///< beam-frame value
   std::vector<BlockId> blocks_;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/vtk_writer.h"
+#include "core/vtk_reader.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {

@@ -1,0 +1,93 @@
+// One Newton iteration of a time step as a function of the element count: the guided
+// sliding beam of the spaghetti (1/6 of the elements inside the guide) with a full
+// iteration (residual, iteration matrix, numeric factorization, solve) and the modified
+// iteration (residual and solve with the kept factorization).
+#include <benchmark/benchmark.h>
+
+#include "bench/bench_support.h"
+#include "solvers/linear_solver.h"
+
+namespace slidebeam::bench {
+namespace {
+
+struct Setup {
+  Scene sc;
+  State s;
+  std::unique_ptr<LinearSolver> lin = makeLinearSolver(LinearSolverKind::Klu);
+  Eigen::VectorXd r;
+  explicit Setup(int n)
+      : sc(load("models/paper/sliding_spaghetti_static.xml", {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}})),
+        s(sc.system->makeState()) {
+    for (int i = 0; i < sc.system->dofs().nFree(); ++i) s.z[i] += 1e-4 * std::sin(0.37 * i);
+    sc.system->jacobian(s.eval(), coeffs());
+    lin->analyze(sc.system->matrix());
+    lin->factorize(sc.system->matrix());
+  }
+  static JacobianCoefficients coeffs() { return {1.0, 4e3, 1.6e7}; }  // trapezoidal, dt = 5e-4
+};
+
+void BM_NewtonIterationFull(benchmark::State& st) {
+  Setup u(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    u.sc.system->residual(u.s.eval(), u.r);
+    u.sc.system->jacobian(u.s.eval(), Setup::coeffs());
+    u.lin->factorize(u.sc.system->matrix());
+    u.lin->solve(u.r.data());
+    benchmark::DoNotOptimize(u.r.data());
+  }
+  st.counters["elements"] = static_cast<double>(st.range(0));
+  st.counters["unknowns"] = u.sc.system->nUnknowns();
+  st.counters["nnz_A"] = static_cast<double>(u.sc.system->matrix().rowIdx.size());
+  st.counters["nnz_LU"] = u.lin->factorSize().nnzL + u.lin->factorSize().nnzU;
+  st.counters["us_per_1000_elements"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_NewtonIterationModified(benchmark::State& st) {
+  Setup u(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    u.sc.system->residual(u.s.eval(), u.r);
+    u.lin->solve(u.r.data());
+    benchmark::DoNotOptimize(u.r.data());
+  }
+  st.counters["elements"] = static_cast<double>(st.range(0));
+  st.counters["us_per_1000_elements"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {120, 600, 1200, 3000, 12000, 30000, 102000}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+BENCHMARK(BM_NewtonIterationFull)->Apply(sizes);
+BENCHMARK(BM_NewtonIterationModified)->Apply(sizes);
+
+}  // namespace
+}  // namespace slidebeam::bench
+
+namespace slidebeam::bench {
+namespace {
+
+// The two halves of a modified iteration, separately.
+void BM_SystemResidual(benchmark::State& st) {
+  Setup u(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    u.sc.system->residual(u.s.eval(), u.r);
+    benchmark::DoNotOptimize(u.r.data());
+  }
+}
+void BM_LinearSolve(benchmark::State& st) {
+  Setup u(static_cast<int>(st.range(0)));
+  u.sc.system->residual(u.s.eval(), u.r);
+  Eigen::VectorXd b = u.r.head(u.sc.system->nUnknowns());
+  for (auto _ : st) {
+    Eigen::VectorXd x = b;
+    u.lin->solve(x.data());
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_SystemResidual)->Arg(600)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LinearSolve)->Arg(600)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace slidebeam::bench

@@ -1,0 +1,99 @@
+// Whole runs: the dynamic spaghetti (600 elements, static state, then 8000 steps) and
+// the axial rod with SBF and GEBT side by side. The reported time is the solver time
+// (analysis loops without output); counters give per-step figures. The spaghetti run
+// also checks that its tip at t = 4 s still equals the value computed before the
+// performance work, to within the Newton tolerance.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "solvers/analysis.h"
+
+#include "bench/bench_support.h"
+
+namespace slidebeam::bench {
+namespace {
+
+// Tip of the dynamic spaghetti at t = 4 s before any optimization (commit "Paper models:
+// axial rod SBF, sliding spaghetti static and dynamic, axially moving beam").
+constexpr double kTipU1 = -3.02009558913, kTipU2 = -0.279534337586;
+
+void report(benchmark::State& st, const RunCounters& c, double seconds) {
+  st.SetIterationTime(seconds);
+  st.counters["steps"] = static_cast<double>(c.steps);
+  st.counters["newton_per_step"] = c.steps ? static_cast<double>(c.newtonIterations) / c.steps : 0;
+  st.counters["jacobians"] = static_cast<double>(c.jacobianUpdates);
+  st.counters["us_per_step"] = c.steps ? 1e6 * seconds / c.steps : 0;
+}
+
+void BM_SpaghettiDynamic(benchmark::State& st) {
+  for (auto _ : st) {
+    Scene sc = load("models/paper/sliding_spaghetti.xml");
+    RunCounters c;
+    std::string dir;
+    const double t = run(sc, &c, &dir);
+    report(st, c, t);
+    const double u1 = lastValue(dir, "tip.u1"), u2 = lastValue(dir, "tip.u2");
+    st.counters["tip_u1_change"] = std::abs(u1 - kTipU1);
+    st.counters["tip_u2_change"] = std::abs(u2 - kTipU2);
+    // Each step is converged to 1e-10 (weighted), so over 8000 steps the states of two
+    // correct runs may drift apart by up to ~8000 · 1e-10 · |x| ≈ 1e-6.
+    if (std::abs(u1 - kTipU1) > 1e-6 || std::abs(u2 - kTipU2) > 1e-6) {
+      char msg[160];
+      std::snprintf(msg, sizeof msg, "tip at t = 4 s moved: u1 %.12g (was %.12g), u2 %.12g (was %.12g)", u1, kTipU1, u2, kTipU2);
+      st.SkipWithError(msg);
+    }
+  }
+}
+BENCHMARK(BM_SpaghettiDynamic)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void rod(benchmark::State& st, const char* model) {
+  for (auto _ : st) {
+    Scene sc = load(model, {{"n", std::to_string(st.range(0))}});
+    RunCounters c;
+    report(st, c, run(sc, &c));
+  }
+}
+void BM_AxialRodGEBT(benchmark::State& st) { rod(st, "models/paper/axial_rod_gebt.xml"); }
+void BM_AxialRodSBF(benchmark::State& st) { rod(st, "models/paper/axial_rod_sbf.xml"); }
+BENCHMARK(BM_AxialRodGEBT)->Arg(8)->Arg(256)->Arg(4096)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_AxialRodSBF)->Arg(8)->Arg(256)->Arg(4096)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace slidebeam::bench
+
+namespace slidebeam::bench {
+namespace {
+
+// Time per dynamic step of the spaghetti against the element count (40 steps after the
+// static state; the static solve is not timed).
+void BM_SpaghettiTimePerStep(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  for (auto _ : st) {
+    Scene sc = load("models/paper/sliding_spaghetti.xml",
+                    {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}, {"tEnd", "0.02"}});
+    sc.output.vtk = false;
+    std::string tmpl = (std::filesystem::temp_directory_path() / "sb-bench-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    sc.output.dir = tmpl;
+    Output out(*sc.system, sc.sensors, sc.output);
+    RunControl rc;
+    State s = sc.system->makeState(sc.t0);
+    sc.analyses.at(0)->run(sc, s, out, rc);
+    const RunCounters before = rc.counters;
+    sc.analyses.at(1)->run(sc, s, out, rc);
+    RunCounters dyn = rc.counters;
+    dyn.newtonIterations -= before.newtonIterations;
+    dyn.jacobianUpdates -= before.jacobianUpdates;
+    report(st, dyn, rc.counters.solverSeconds - before.solverSeconds);
+  }
+  st.counters["elements"] = n;
+}
+BENCHMARK(BM_SpaghettiTimePerStep)->Arg(1200)->Arg(3000)->Arg(12000)->Arg(30000)->Arg(102000)
+    ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace slidebeam::bench

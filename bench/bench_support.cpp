@@ -1,0 +1,46 @@
+#include "bench/bench_support.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/register_all.h"
+#include "solvers/analysis.h"
+
+namespace slidebeam::bench {
+
+Scene load(const std::string& rel, const Overrides& o) {
+  return loadScene(std::string(SLIDEBEAM_SOURCE_DIR) + "/" + rel, o, allTags());
+}
+
+double run(Scene& scene, RunCounters* counters, std::string* outDir) {
+  std::string tmpl = (std::filesystem::temp_directory_path() / "sb-bench-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+  scene.output.dir = tmpl;
+  scene.output.stem = scene.stem;
+  Output out(*scene.system, scene.sensors, scene.output);
+  RunControl rc;
+  State s = scene.system->makeState(scene.t0);
+  for (auto& a : scene.analyses)
+    if (!a->run(scene, s, out, rc)) throw std::runtime_error("run stopped");
+  out.finish(s);
+  if (counters) *counters = rc.counters;
+  if (outDir) *outDir = tmpl;
+  return rc.counters.solverSeconds;
+}
+
+double lastValue(const std::string& outDir, const std::string& column) {
+  std::ifstream f(outDir + "/sensors.csv");
+  std::string header, line, last;
+  std::getline(f, header);
+  while (std::getline(f, line)) last = line;
+  std::stringstream hs(header), ls(last);
+  std::string h, v;
+  while (std::getline(hs, h, ',') && std::getline(ls, v, ','))
+    if (h == column) return std::stod(v);
+  throw std::runtime_error("no column " + column);
+}
+
+}  // namespace slidebeam::bench
