@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <chrono>
+
 #include "solvers/analysis.h"
 
 #include "bench/bench_support.h"
@@ -68,27 +70,27 @@ BENCHMARK(BM_AxialRodSBF)->Arg(8)->Arg(256)->Arg(4096)->UseManualTime()->Unit(be
 namespace slidebeam::bench {
 namespace {
 
-// Time per dynamic step of the spaghetti against the element count (40 steps after the
-// static state; the static solve is not timed).
+// Time per dynamic step of the spaghetti against the element count: 40 steps after the
+// static state; neither the static solve nor the consistent initial conditions (one
+// saddle-point factorization) are timed, so this is the marginal cost of a step.
 void BM_SpaghettiTimePerStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   for (auto _ : st) {
-    Scene sc = load("models/paper/sliding_spaghetti.xml",
-                    {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}, {"tEnd", "0.02"}});
-    sc.output.vtk = false;
-    std::string tmpl = (std::filesystem::temp_directory_path() / "sb-bench-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    sc.output.dir = tmpl;
-    Output out(*sc.system, sc.sensors, sc.output);
-    RunControl rc;
+    Scene sc = load("models/paper/sliding_spaghetti.xml", {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}});
     State s = sc.system->makeState(sc.t0);
-    sc.analyses.at(0)->run(sc, s, out, rc);
-    const RunCounters before = rc.counters;
-    sc.analyses.at(1)->run(sc, s, out, rc);
-    RunCounters dyn = rc.counters;
-    dyn.newtonIterations -= before.newtonIterations;
-    dyn.jacobianUpdates -= before.jacobianUpdates;
-    report(st, dyn, rc.counters.solverSeconds - before.solverSeconds);
+    StaticSolver(*sc.system, StaticOptions{10}).solve(s);
+    const auto& dyn = dynamic_cast<const DynamicAnalysis&>(*sc.analyses.at(1));
+    TimeIntegrator ti(*sc.system, dyn.options());
+    ti.initialize(s);
+    const long it0 = ti.stats().newton.iterations, j0 = ti.stats().newton.jacobians;
+    const auto t0 = std::chrono::steady_clock::now();
+    ti.run(s, s.t + 40 * dyn.options().dt, nullptr);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    RunCounters c;
+    c.steps = ti.stats().steps;
+    c.newtonIterations = ti.stats().newton.iterations - it0;
+    c.jacobianUpdates = ti.stats().newton.jacobians - j0;
+    report(st, c, sec);
   }
   st.counters["elements"] = n;
 }

@@ -33,7 +33,8 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
   fail = {};
   if (!opt_.modified || !haveMatrix_ || refreshNext_) refresh(p, x);
   else fresh_ = false;
-  const Eigen::VectorXd x0 = x;
+  x0_ = x;
+  const Eigen::VectorXd& x0 = x0_;
   static const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
   // A stale matrix gets one retry from the start point with a fresh one.
   for (int attempt = 0; attempt < 2; ++attempt) {

@@ -75,7 +75,7 @@ class NewtonSolver {
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
   double eta_ = 1.0;  // contraction estimate carried between solves
   NewtonStats stats_;
-  Eigen::VectorXd r_, dx_;
+  Eigen::VectorXd r_, dx_, x0_;
 };
 
 }  // namespace slidebeam

@@ -8,76 +8,81 @@
 namespace slidebeam {
 
 // The algebraic system of one step: unknowns x = (q_{n+1}, λ̂), λ = s λ̂ with s = 1/(βh²).
+// With the step's known parts p = q_n + h v_n + h²(½−β) a_n, b_v = v_n + h(1−γ) a_n and
+// b_q = (α_m a_n − α_f q̈_n)/(1−α_f), an iterate q gives a = (q − p)/(βh²),
+// v = b_v + hγ a, q̈ = (1−α_m)/(1−α_f) a + b_q: three fused updates per coordinate.
 class TimeIntegrator::StepProblem final : public NonlinearProblem {
  public:
   StepProblem(System& sys, const State& s0, const Eigen::VectorXd& a0, double h, double am, double af, double beta,
-              double gamma)
-      : sys_(sys), s0_(s0), a0_(a0), h_(h), am_(am), af_(af), beta_(beta), gamma_(gamma), x_(s0) {
+              double gamma, State& work)
+      : sys_(sys), nf_(sys.dofs().nFree()), nu_(sys.nUnknowns()), x_(work) {
+    x_ = s0;  // same sizes every step: no allocation after the first
     x_.t = s0.t + h;
     sys_.applyDriven(x_);
     scale_ = 1.0 / (beta * h * h);
-  }
-  int size() const override { return sys_.nUnknowns(); }
-  int numCoordinates() const override { return sys_.dofs().nFree(); }
-
-  /// Newmark / generalized-α update of rates and accelerations from q_{n+1}.
-  void setState(const Eigen::VectorXd& x) {
-    const int nf = sys_.dofs().nFree(), nu = sys_.nUnknowns();
-    const double h = h_;
-    for (int i = 0; i < nf; ++i) {
-      const double q0 = s0_.z[i], v0 = s0_.zd[i], qdd0 = s0_.zdd[i], a0 = a0_[i];
-      const double q = x[i];
-      const double a = (q - q0 - h * v0 - h * h * (0.5 - beta_) * a0) / (beta_ * h * h);
-      x_.z[i] = q;
-      x_.zd[i] = v0 + h * ((1.0 - gamma_) * a0 + gamma_ * a);
-      x_.zdd[i] = ((1.0 - am_) * a + am_ * a0 - af_ * qdd0) / (1.0 - af_);
+    ca_ = scale_;
+    cv_ = h * gamma;
+    cq_ = (1.0 - am) / (1.0 - af);
+    kd_ = gamma / (beta * h);
+    km_ = (1.0 - am) / ((1.0 - af) * beta * h * h);
+    p_.resize(nf_);
+    bv_.resize(nf_);
+    bq_.resize(nf_);
+    for (int i = 0; i < nf_; ++i) {
+      p_[i] = s0.z[i] + h * s0.zd[i] + h * h * (0.5 - beta) * a0[i];
+      bv_[i] = s0.zd[i] + h * (1.0 - gamma) * a0[i];
+      bq_[i] = (am * a0[i] - af * s0.zdd[i]) / (1.0 - af);
     }
-    for (int i = nf; i < nu; ++i) x_.z[i] = scale_ * x[i];
+    guessA_ = &a0;
   }
-  Eigen::VectorXd pseudoAcceleration() const {
-    const int nf = sys_.dofs().nFree();
-    const double h = h_;
-    Eigen::VectorXd a(nf);
-    for (int i = 0; i < nf; ++i)
-      a[i] = (x_.z[i] - s0_.z[i] - h * s0_.zd[i] - h * h * (0.5 - beta_) * a0_[i]) / (beta_ * h * h);
-    return a;
+  int size() const override { return nu_; }
+  int numCoordinates() const override { return nf_; }
+
+  void setState(const Eigen::VectorXd& x) {
+    for (int i = 0; i < nf_; ++i) {
+      const double a = (x[i] - p_[i]) * ca_;
+      x_.z[i] = x[i];
+      x_.zd[i] = bv_[i] + cv_ * a;
+      x_.zdd[i] = cq_ * a + bq_[i];
+    }
+    for (int i = nf_; i < nu_; ++i) x_.z[i] = scale_ * x[i];
   }
-  Eigen::VectorXd initialGuess() const {
-    const int nf = sys_.dofs().nFree(), nu = sys_.nUnknowns();
-    Eigen::VectorXd x(nu);
-    for (int i = 0; i < nf; ++i) x[i] = s0_.z[i] + h_ * s0_.zd[i] + 0.5 * h_ * h_ * a0_[i];  // a_{n+1} = a_n
-    for (int i = nf; i < nu; ++i) x[i] = s0_.z[i] / scale_;
-    return x;
+  /// Pseudo-accelerations a_{n+1} of the current iterate.
+  void pseudoAcceleration(Eigen::VectorXd& a) const {
+    for (int i = 0; i < nf_; ++i) a[i] = (x_.z[i] - p_[i]) * ca_;
+  }
+  /// Predictor a_{n+1} = a_n: q = p + h²β a_n; multipliers held.
+  void initialGuess(Eigen::VectorXd& x) const {
+    x.resize(nu_);
+    for (int i = 0; i < nf_; ++i) x[i] = p_[i] + (*guessA_)[i] / ca_;
+    for (int i = nf_; i < nu_; ++i) x[i] = x_.z[i] / scale_;
   }
   void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
     setState(x);
     sys_.residual(x_.eval(), full_);
-    const int nf = sys_.dofs().nFree(), nu = sys_.nUnknowns();
-    r = full_.head(nu);
-    for (int i = nf; i < nu; ++i) r[i] *= scale_;
+    r = full_.head(nu_);
+    for (int i = nf_; i < nu_; ++i) r[i] *= scale_;
   }
   const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
     setState(x);
-    const double h = h_;
-    sys_.jacobian(x_.eval(), {1.0, gamma_ / (beta_ * h), (1.0 - am_) / ((1.0 - af_) * beta_ * h * h)});
+    sys_.jacobian(x_.eval(), {1.0, kd_, km_});
     J_ = sys_.matrix();
-    const int nf = sys_.dofs().nFree();
     for (int j = 0; j < J_.n; ++j)
       for (int k = J_.colPtr[j]; k < J_.colPtr[j + 1]; ++k) {
-        if (j >= nf) J_.values[k] *= scale_;
-        if (J_.rowIdx[k] >= nf) J_.values[k] *= scale_;
+        if (j >= nf_) J_.values[k] *= scale_;
+        if (J_.rowIdx[k] >= nf_) J_.values[k] *= scale_;
       }
     return J_;
   }
-  const State& state() const { return x_; }
   State& state() { return x_; }
 
  private:
   System& sys_;
-  const State& s0_;
-  const Eigen::VectorXd& a0_;
-  double h_, am_, af_, beta_, gamma_, scale_;
-  State x_;
+  int nf_, nu_;
+  State& x_;
+  double scale_, ca_, cv_, cq_, kd_, km_;
+  Eigen::VectorXd p_, bv_, bq_;
+  const Eigen::VectorXd* guessA_;
   Eigen::VectorXd full_;
   CscMatrix J_;
 };
@@ -114,8 +119,9 @@ bool TimeIntegrator::tryStep(State& s, double h, std::string& why) {
     newton_.invalidate();  // the iteration matrix depends on h
     hCurrent_ = h;
   }
-  StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_);
-  Eigen::VectorXd x = p.initialGuess();
+  StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_, work_);
+  Eigen::VectorXd& x = guess_;
+  p.initialGuess(x);
   NewtonFailure fail;
   bool ok;
   try {
@@ -139,7 +145,7 @@ bool TimeIntegrator::tryStep(State& s, double h, std::string& why) {
     why = "the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h);
     return false;
   }
-  acc_ = p.pseudoAcceleration();
+  p.pseudoAcceleration(acc_);
   std::swap(s, n);
   return true;
 }

@@ -58,6 +58,8 @@ class TimeIntegrator {
   IntegratorOptions opt_;
   double am_ = 0, af_ = 0, beta_ = 0.25, gamma_ = 0.5;
   Eigen::VectorXd acc_;  // pseudo-accelerations a_n of the free coordinates
+  State work_;           // the state being iterated on (kept to avoid allocations)
+  Eigen::VectorXd guess_;
   NewtonSolver newton_;
   mutable IntegratorStats stats_;
   double hCurrent_ = 0;
