@@ -125,7 +125,7 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
     status = "failed";
     reason = e.what();
     code = kNumericalError;
-    std::fprintf(stderr, "\nslidebeam: numerical failure: %s\n", e.what());
+    std::fprintf(stderr, "\nslidebeam: numerical failure at t = %.9g s: %s\n", e.time(), e.what());
   } catch (const InputError& e) {
     status = "failed";
     reason = e.what();

@@ -106,7 +106,12 @@ FrameSpec groundFrame(double x, double y, double angle) {
 void sectionTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   auto& beam = b.ref<SlidingBeam2D>(t, "beam", "slidingBeam");
-  const double xi = beam.boundaryXi(parseBoundary(t, "at", beam));
+  const int k = parseBoundary(t, "at", beam);
+  if (k == 0 || k == beam.numDomains())
+    t.fail("at", "'" + t.str("at") + "' is an outer boundary: a spatially fixed section would make it depend on "
+                 "the deformation, which the formulation does not allow (formulation.md §4); hold a material end "
+                 "with <movingSupport> or <fix> instead");
+  const double xi = beam.boundaryXi(k);
   const double x = t.number("x");
   const auto e1 = beam.toGlobal(1.0, 0.0);
   const auto o = beam.origin();

@@ -16,6 +16,10 @@
 namespace slidebeam {
 namespace {
 
+// A guard against typos like elements="1e9" exhausting memory (a beam of 10 million
+// elements needs about 10 GB in the solver).
+constexpr int kMaxElements = 10'000'000;
+
 std::vector<std::array<double, 2>> parseNodes(const Tag& t) {
   std::vector<std::array<double, 2>> pts;
   std::istringstream is(t.str("nodes"));
@@ -45,6 +49,7 @@ void beamTag(const Tag& t, SceneBuilder& b) {
   } else {
     const auto s = t.vector("start", 2), e = t.vector("end", 2);
     const int n = t.integer("elements", 1);
+    if (n > kMaxElements) t.fail("elements", "more than " + std::to_string(kMaxElements) + " elements");
     const double sweep = t.number("sweep", 0.0);
     if (std::abs(sweep) >= 2 * M_PI) t.fail("sweep", "must be below 2π in magnitude");
     if (s == e) t.fail("end", "start and end coincide");
@@ -68,12 +73,20 @@ void slidingBeamTag(const Tag& t, SceneBuilder& b) {
       if (o.name == d.name) c.fail("name", "domain name '" + d.name + "' is used twice");
     d.length = c.positive("length");
     d.elements = c.integer("elements", 1);
+    if (d.elements > kMaxElements) c.fail("elements", "more than " + std::to_string(kMaxElements) + " elements");
     if (c.has("X0")) d.X0 = c.number("X0");
     c.finish();
     c.noChildren();
     doms.push_back(d);
   }
   if (doms.empty()) t.fail("", "a slidingBeam needs at least one <domain>");
+  if (t.has("length")) {  // optional check of the total reference length
+    double sum = 0;
+    for (const auto& d : doms) sum += d.length;
+    const double L = t.positive("length");
+    if (std::abs(sum - L) > 1e-9 * std::max(1.0, L))
+      t.fail("length", "the domain lengths add up to " + std::to_string(sum) + ", not " + std::to_string(L));
+  }
   std::optional<double> endX0;
   if (t.has("endX0")) endX0 = t.number("endX0");
   auto beam = std::make_unique<SlidingBeam2D>(name, sec, doms, endX0, origin[0], origin[1], angle, b.dofs());

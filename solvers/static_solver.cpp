@@ -53,6 +53,8 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
     bool ok;
     try {
       ok = newton_.solve(p, x, fail);
+    } catch (const InputError& e) {
+      throw NumericalError(std::string("statics: ") + e.what(), s.t);
     } catch (const SingularMatrix& e) {
       std::ostringstream os;
       os << "statics: singular stiffness matrix at load factor " << target;

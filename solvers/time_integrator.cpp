@@ -172,7 +172,11 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
 
 void TimeIntegrator::step(State& s) {
   const double t1 = s.t + opt_.dt;
-  advance(s, opt_.dt, 0);
+  try {
+    advance(s, opt_.dt, 0);
+  } catch (const InputError& e) {  // e.g. a time function that is not finite at t1
+    throw NumericalError(e.what(), t1);
+  }
   s.t = t1;  // keep the nominal time grid exact after halvings
   sys_.checkState(s.eval());
   ++stats_.steps;

@@ -1,0 +1,1 @@
+<scene><beam name="b" nodes="0 0; 0 0" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/><static/></scene>

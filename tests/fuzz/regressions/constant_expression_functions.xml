@@ -1,0 +1,1 @@
+<scene><parameter name="a" value="ceil(3.2)+floor(1)*round(0)"/><beam name="b" start="0 0" end="1 0" elements="a" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/><static/></scene>

@@ -1,0 +1,1 @@
+<scene><parameter name="n" value="1e400"/><static/></scene>

@@ -1,0 +1,1 @@
+<scene><slidingBeam name="s" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="1"/><domain name="a2" length="1e-300" elements="1"/></slidingBeam><section beam="s" at="a.end" x="1"/><static/></scene>
