@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/dof_map.h"
 #include "core/time_function.h"
 
 namespace slidebeam {
@@ -12,11 +13,21 @@ namespace slidebeam {
 struct FrameSpec {
   /// Local offset (lx, ly) [m] and angle [rad] in the parent frame (ground or body).
   double lx = 0, ly = 0, angle = 0;
-  /// Ground motion of the origin and angle, added to the offset (optional).
+  /// Motion of the origin and angle added to the offset, in the parent frame (optional):
+  /// a moving ground support, or a slider moving along a body.
   TimeFunctionPtr gx, gy, gangle;
-  /// Body coordinates (x, y, φ) as unified indices; -1 for ground. Set at bind time.
+  /// Body coordinates (x, y, φ); -1 for ground.
+  std::array<CoordId, 3> bodyCoords{-1, -1, -1};
+  /// Their unified indices, set by resolve().
   std::array<int, 3> body{-1, -1, -1};
-  bool onBody() const { return body[0] >= 0; }
+  bool onBody() const { return bodyCoords[0] >= 0; }
+  void resolve(const DofMap& dofs) {
+    for (int c = 0; c < 3; ++c) body[c] = bodyCoords[c] >= 0 ? dofs.index(bodyCoords[c]) : -1;
+  }
+  /// The local offset at time t.
+  double offsetX(double t) const { return lx + (gx ? gx->eval(t).p : 0.0); }
+  double offsetY(double t) const { return ly + (gy ? gy->eval(t).p : 0.0); }
+  double angleAt(double t) const { return angle + (gangle ? gangle->eval(t).p : 0.0); }
 };
 
 namespace kernels {
@@ -26,16 +37,17 @@ template <class S>
 void framePose(const FrameSpec& F, const S* qb, double t, S& ox, S& oy, S& ang) {
   using std::cos;
   using std::sin;
+  const double lx = F.offsetX(t), ly = F.offsetY(t), la = F.angleAt(t);
   if (F.onBody()) {
     const S c = cos(qb[2]), s = sin(qb[2]);
-    ox = qb[0] + c * F.lx - s * F.ly;
-    oy = qb[1] + s * F.lx + c * F.ly;
-    ang = qb[2] + F.angle;
+    ox = qb[0] + c * lx - s * ly;
+    oy = qb[1] + s * lx + c * ly;
+    ang = qb[2] + la;
     return;
   }
-  ox = 0.0 * qb[0] + F.lx + (F.gx ? F.gx->eval(t).p : 0.0);
-  oy = 0.0 * qb[0] + F.ly + (F.gy ? F.gy->eval(t).p : 0.0);
-  ang = 0.0 * qb[0] + F.angle + (F.gangle ? F.gangle->eval(t).p : 0.0);
+  ox = 0.0 * qb[0] + lx;
+  oy = 0.0 * qb[0] + ly;
+  ang = 0.0 * qb[0] + la;
 }
 
 }  // namespace kernels

@@ -32,28 +32,34 @@ MovingSupport::MovingSupport(std::string name, SlidingBeam2D& beam, double xi, F
     beam.setBoundaryKinematic(k, std::make_shared<ExpressionFunction>(buf, ParameterSet{}, vel, "0"), who);
   } else if (opt.axial && k > 0 && k < beam.numDomains()) {
     beam.setBoundaryFree(k, who);
+    term_ = opt.transverse && opt.reactionTerm;
   }
   domain_ = node_ == 0 ? 0 : beam.element(node_ - 1).domain;
   mult0_ = dofs.addMultipliers(static_cast<int>(rows_.size()), this);
 }
 
 void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
+  frame_.resolve(dofs);
   pts_.clear();
   blocks_.clear();
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     pts_.push_back(PointOnFrame::make(beam_, node_, domain_, frame_, dofs.multIndex(mult0_ + static_cast<int>(r))));
     blocks_.push_back(pattern.addBlock(pts_.back().idx, shapeFor(frame_)));
+    if (term_ && rows_[r] == FrameRowKind::Transverse)
+      reaction_.bind(beam_, beam_.node(node_).xi, pts_.back().idx[8], frame_, pattern);
   }
 }
 
 void MovingSupport::addResidual(const Eval& e, double* r) const {
   for (std::size_t k = 0; k < rows_.size(); ++k)
     rowResidual<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k]}, pts_[k].idx.data(), e, r);
+  if (term_) reaction_.addResidual(e, r);
 }
 
 void MovingSupport::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
   for (std::size_t k = 0; k < rows_.size(); ++k)
     rowJacobian<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k]}, pts_[k].idx.data(), e, c, blocks_[k], J);
+  if (term_) reaction_.addJacobian(e, c, J);
 }
 
 std::optional<double> MovingSupport::lambda(FrameRowKind row, const Eval& e) const {

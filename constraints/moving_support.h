@@ -6,10 +6,13 @@
 // unknown: the support decides which material point sits on it (a spatially fixed
 // section when the frame is fixed, formulation.md §5). A `supplyRate` v0 makes X_k
 // kinematic instead, X_k(t) = X_k(0) − v0 t: material is fed through the support at v0
-// reference length per second (axially moving beams, §7.3).
+// reference length per second (axially moving beams, §7.3). At a free boundary the
+// transverse reaction acts on material sliding under the support, which needs the
+// concentrated-load term of formulation.md §3 (BoundaryReactionTerm).
 #pragma once
 #include <optional>
 
+#include "constraints/boundary_reaction_term.h"
 #include "constraints/point_on_frame.h"
 #include "core/component.h"
 
@@ -20,6 +23,9 @@ class MovingSupport final : public Component {
   struct Options {
     bool axial = true, transverse = false, rotation = false;
     std::optional<double> supplyRate;  ///< [m/s] of reference length
+    /// At a free boundary the transverse reaction is a concentrated load at a variable
+    /// boundary: include its term (formulation.md §3) — a frictionless support.
+    bool reactionTerm = true;
   };
   /// `xi` must be a node of `beam` (InputError otherwise); at least one row active.
   MovingSupport(std::string name, SlidingBeam2D& beam, double xi, FrameSpec frame, Options opt, DofMap& dofs);
@@ -42,6 +48,8 @@ class MovingSupport final : public Component {
   MultId mult0_ = -1;
   std::vector<PointOnFrame> pts_;
   std::vector<BlockId> blocks_;
+  bool term_ = false;
+  BoundaryReactionTerm reaction_;
 };
 
 }  // namespace slidebeam

@@ -66,7 +66,8 @@ void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kin
     const S de0 = ax ? S(-sin(al)) : S(-cos(al));
     const S de1 = ax ? S(cos(al)) : S(-sin(al));
     const S c = cos(x[7]), s = sin(x[7]);
-    const S dox = -s * F.lx - c * F.ly, doy = c * F.lx - s * F.ly;
+    const double lx = F.offsetX(t), ly = F.offsetY(t);
+    const S dox = -s * lx - c * ly, doy = c * lx - s * ly;
     dC[5] = -(e0 * g.cb - e1 * g.sb);
     dC[6] = -(e0 * g.sb + e1 * g.cb);
     const S dob0 = g.cb * dox + g.sb * doy, dob1 = -g.sb * dox + g.cb * doy;

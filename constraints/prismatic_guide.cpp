@@ -7,20 +7,6 @@
 #include "core/errors.h"
 
 namespace slidebeam {
-namespace {
-
-// Opening term: r_{X_k} += F0·Ū' ∂X(ξ_k)/∂X, F0 = −λ_k n (beam frame), loc = (BeamPoint, λ_k).
-template <class S>
-void openingTerm(const BeamPoint& P, const double* nb, const S* loc, S* r) {
-  S U[3], dU[3], dX[2];
-  kernels::beamPointKinematics(P, loc, U, dU, dX);
-  const S& lam = loc[BeamPoint::N];
-  const S g = -lam * (nb[0] * dU[0] + nb[1] * dU[1]);
-  r[12] += g * dX[0];
-  r[13] += g * dX[1];
-}
-
-}  // namespace
 
 PrismaticGuide::PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain, FrameSpec frame, Options opt,
                                DofMap& dofs)
@@ -31,9 +17,6 @@ PrismaticGuide::PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain
   if (domain != 0 && domain != beam.numDomains() - 1)
     throw InputError(who + ": the guided domain '" + beam.domain(domain).name +
                      "' must be the first or the last domain of slidingBeam '" + beam.name() + "'");
-  if (frame_.gangle && opt_.openingTerm)
-    throw InputError(who + ": the opening term needs a guide direction fixed in its frame; "
-                     "a time-varying ground angle is not supported (mount the guide on a body)");
   k_ = domain == 0 ? 1 : beam.numDomains() - 1;
   beam.setBoundaryFree(k_, who);
   openingNode_ = beam.boundaryNode(k_);
@@ -49,6 +32,7 @@ PrismaticGuide::PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain
 }
 
 void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
+  frame_.resolve(dofs);
   trans_.clear();
   transBlocks_.clear();
   int m = mult0_;
@@ -62,14 +46,7 @@ void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
     rot_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, dofs.multIndex(m++));
     rotBlock_ = pattern.addBlock(rot_.idx, shapeFor(frame_));
   }
-  // Guide normal in the beam frame (ground frames; body frames: see addResidual).
-  const auto ab = beam_.toBeamFrame(std::cos(frame_.angle), std::sin(frame_.angle));
-  nb_[0] = -ab[1];
-  nb_[1] = ab[0];
-  opening_ = BeamPoint::at(beam_, beam_.boundaryXi(k_));
-  for (int i = 0; i < BeamPoint::N; ++i) termIdx_[i] = opening_.idx[i];
-  termIdx_[BeamPoint::N] = trans_[openingRow_].idx[8];
-  if (opt_.openingTerm) termBlock_ = pattern.addBlock(termIdx_);
+  if (opt_.openingTerm) term_.bind(beam_, beam_.boundaryXi(k_), trans_[openingRow_].idx[8], frame_, pattern);
 }
 
 void PrismaticGuide::addResidual(const Eval& e, double* r) const {
@@ -77,13 +54,7 @@ void PrismaticGuide::addResidual(const Eval& e, double* r) const {
   rowResidual<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial}, axial_.idx.data(), e, r);
   if (opt_.fixRotation)
     rowResidual<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation}, rot_.idx.data(), e, r);
-  if (opt_.openingTerm) {
-    double loc[NT], re[NT] = {0};
-    for (int i = 0; i < NT; ++i) loc[i] = termIdx_[i] >= 0 ? e.z[termIdx_[i]] : 0.0;
-    openingTerm(opening_, nb_, loc, re);
-    for (int i = 0; i < NT; ++i)
-      if (termIdx_[i] >= 0) r[termIdx_[i]] += re[i];
-  }
+  if (opt_.openingTerm) term_.addResidual(e, r);
 }
 
 void PrismaticGuide::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
@@ -95,14 +66,7 @@ void PrismaticGuide::addJacobian(const Eval& e, const JacobianCoefficients& c, S
   if (opt_.fixRotation)
     rowJacobian<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation}, rot_.idx.data(), e, c,
                                  rotBlock_, J);
-  if (opt_.openingTerm && c.k != 0.0) {
-    double loc[NT], zero[NT] = {0}, Je[NT * NT];
-    for (int i = 0; i < NT; ++i) loc[i] = termIdx_[i] >= 0 ? e.z[termIdx_[i]] : 0.0;
-    localJacobian<NT>(loc, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) {
-      openingTerm(opening_, nb_, q, r);
-    }, Je);
-    J.add(termBlock_, Je);
-  }
+  if (opt_.openingTerm) term_.addJacobian(e, c, J);
 }
 
 double PrismaticGuide::normalForce(const Eval& e) const {
@@ -111,13 +75,7 @@ double PrismaticGuide::normalForce(const Eval& e) const {
   return s;
 }
 
-double PrismaticGuide::openingTermForce(const Eval& e) const {
-  if (!opt_.openingTerm) return 0.0;
-  double loc[NT], re[NT] = {0};
-  for (int i = 0; i < NT; ++i) loc[i] = termIdx_[i] >= 0 ? e.z[termIdx_[i]] : 0.0;
-  openingTerm(opening_, nb_, loc, re);
-  return re[12] + re[13];
-}
+double PrismaticGuide::openingTermForce(const Eval& e) const { return opt_.openingTerm ? term_.force(e) : 0.0; }
 
 std::string PrismaticGuide::multiplierLabel(int i) const {
   const int nt = static_cast<int>(nodes_.size());

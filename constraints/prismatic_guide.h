@@ -12,6 +12,7 @@
 //    it the guide exerts the workless Eshelby-like axial force ≈ M²/(2EI) of a sleeve
 //    whose edge reaction is normal to the bent beam. See docs/guide-opening.md.
 #pragma once
+#include "constraints/boundary_reaction_term.h"
 #include "constraints/point_on_frame.h"
 #include "core/component.h"
 #include "elements/beam_point.h"
@@ -48,8 +49,6 @@ class PrismaticGuide final : public Component {
   const Options& options() const { return opt_; }
 
  private:
-  /// Local layout of the opening term: BeamPoint (16) then λ_k.
-  static constexpr int NT = BeamPoint::N + 1;
   SlidingBeam2D& beam_;
   int domain_, k_, openingNode_, openingRow_ = 0;
   FrameSpec frame_;
@@ -59,10 +58,8 @@ class PrismaticGuide final : public Component {
   std::vector<PointOnFrame> trans_;
   PointOnFrame axial_, rot_;
   std::vector<BlockId> transBlocks_;
-  BlockId axialBlock_, rotBlock_, termBlock_;
-  BeamPoint opening_;
-  std::array<int, NT> termIdx_{};
-  double nb_[2] = {0, 1};  ///< guide normal in the beam frame (ground guides)
+  BlockId axialBlock_, rotBlock_;
+  BoundaryReactionTerm term_;
 };
 
 }  // namespace slidebeam

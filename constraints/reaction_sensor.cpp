@@ -2,7 +2,9 @@
 
 #include <limits>
 
+#include "constraints/joint.h"
 #include "constraints/moving_support.h"
+#include "constraints/spring_damper.h"
 #include "constraints/prescribed_coordinates.h"
 #include "constraints/prismatic_guide.h"
 
@@ -21,8 +23,24 @@ ReactionSensor::ReactionSensor(std::string name, const MovingSupport& s, std::ve
 ReactionSensor::ReactionSensor(std::string name, const PrismaticGuide& g, std::vector<std::string> fields)
     : Sensor(std::move(name)), guide_(&g), fields_(std::move(fields)) {}
 
+ReactionSensor::ReactionSensor(std::string name, const Joint& j) : Sensor(std::move(name)), joint_(&j) {
+  for (int i = 0; i < j.rows(); ++i) fields_.push_back("lambda_" + j.rowName(i));
+}
+
+ReactionSensor::ReactionSensor(std::string name, const SpringDamper& s)
+    : Sensor(std::move(name)), spring_(&s), fields_{"length", "force"} {}
+
 void ReactionSensor::evaluate(const SensorContext& c, std::vector<double>& out) const {
   const Eval e = c.state.eval();
+  if (joint_) {
+    for (int i = 0; i < joint_->rows(); ++i) out.push_back(joint_->lambda(i, e));
+    return;
+  }
+  if (spring_) {
+    const auto lf = spring_->lengthAndForce(e);
+    out.insert(out.end(), {lf[0], lf[1]});
+    return;
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (prescribed_) {
     const int n = static_cast<int>(prescribed_->items().size());

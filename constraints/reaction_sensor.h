@@ -8,6 +8,8 @@ namespace slidebeam {
 class PrescribedCoordinates;
 class MovingSupport;
 class PrismaticGuide;
+class Joint;
+class SpringDamper;
 
 class ReactionSensor final : public Sensor {
  public:
@@ -18,6 +20,11 @@ class ReactionSensor final : public Sensor {
   ReactionSensor(std::string name, const MovingSupport& s, std::vector<std::string> fields);
   /// For a PrismaticGuide: lambda_axial, lambda_opening, normal_force, opening_term.
   ReactionSensor(std::string name, const PrismaticGuide& g, std::vector<std::string> fields);
+  /// For a Joint: one multiplier per row (lambda_x, lambda_y, lambda_rotation, or
+  /// lambda_normal, lambda_rotation for a prismatic joint).
+  explicit ReactionSensor(std::string name, const Joint& j);
+  /// For a SpringDamper: length [m] and force [N] (spring part).
+  ReactionSensor(std::string name, const SpringDamper& s);
   std::vector<std::string> components() const override { return fields_; }
   void evaluate(const SensorContext& c, std::vector<double>& out) const override;
   bool needsResidual() const override { return prescribed_ != nullptr; }
@@ -28,6 +35,8 @@ class ReactionSensor final : public Sensor {
   const PrescribedCoordinates* prescribed_ = nullptr;
   const MovingSupport* support_ = nullptr;
   const PrismaticGuide* guide_ = nullptr;
+  const Joint* joint_ = nullptr;
+  const SpringDamper* spring_ = nullptr;
   std::vector<std::string> fields_;
 };
 

@@ -5,7 +5,10 @@
 
 #include <cmath>
 
+#include "constraints/joint.h"
 #include "constraints/moving_support.h"
+#include "constraints/spring_damper.h"
+#include "elements/rigid_body2d.h"
 #include "constraints/prescribed_coordinates.h"
 #include "constraints/prismatic_guide.h"
 #include "constraints/reaction_sensor.h"
@@ -25,6 +28,13 @@ int componentOf(const Tag& t, const std::string& attr, const std::string& c) {
 
 // The coordinate of a beam node or a mass named by the tag.
 CoordId coordinateOf(const Tag& t, SceneBuilder& b, const std::string& attr, const std::string& c) {
+  if (t.has("body")) {
+    auto& rb = b.ref<RigidBody2D>(t, "body", "rigidBody");
+    if (c == "x") return rb.coord(0);
+    if (c == "y") return rb.coord(1);
+    if (c == "phi") return rb.coord(2);
+    t.fail(attr, "a rigidBody has the coordinates x, y and phi");
+  }
   if (t.has("mass")) {
     auto& m = b.ref<PointMass2D>(t, "mass", "pointMass");
     if (c == "x") return m.coord(0);
@@ -58,6 +68,7 @@ void fixTag(const Tag& t, SceneBuilder& b) {
     // Beam coordinates are displacements (fixed at 0); masses keep their initial position.
     double v = 0.0;
     if (t.has("mass")) v = b.ref<PointMass2D>(t, "mass", "pointMass").initialPosition()[c == "x" ? 0 : 1];
+    if (t.has("body")) v = b.ref<RigidBody2D>(t, "body", "rigidBody").initialPose()[c == "x" ? 0 : c == "y" ? 1 : 2];
     items.push_back({id, std::make_shared<ConstantFunction>(v), c});
   }
   b.system().add(std::make_unique<PrescribedCoordinates>(name, items));
@@ -103,6 +114,13 @@ FrameSpec groundFrame(double x, double y, double angle) {
   return f;
 }
 
+// With body="name", the frame's point and angle are given in the body frame.
+void mountOnBody(const Tag& t, SceneBuilder& b, FrameSpec& f) {
+  if (!t.has("body")) return;
+  auto& rb = b.ref<RigidBody2D>(t, "body", "rigidBody");
+  for (int c = 0; c < 3; ++c) f.bodyCoords[c] = rb.coord(c);
+}
+
 void sectionTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   auto& beam = b.ref<SlidingBeam2D>(t, "beam", "slidingBeam");
@@ -127,14 +145,16 @@ void movingSupportTag(const Tag& t, SceneBuilder& b) {
   const double xi = readXi(t, beam, true);
   const auto e1 = beam.toGlobal(1.0, 0.0);
   const auto p = t.vector("point", 2);
-  FrameSpec f = groundFrame(p[0], p[1], t.number("angle", std::atan2(e1[1], e1[0])));
+  FrameSpec f = groundFrame(p[0], p[1], t.number("angle", t.has("body") ? 0.0 : std::atan2(e1[1], e1[0])));
   f.gx = t.timeFunction("x");
   f.gy = t.timeFunction("y");
+  mountOnBody(t, b, f);
   MovingSupport::Options opt;
   opt.axial = t.flag("axial", true);
   opt.transverse = t.flag("transverse", true);
   opt.rotation = t.flag("rotation", false);
   if (t.has("supplyRate")) opt.supplyRate = t.number("supplyRate");
+  opt.reactionTerm = t.flag("reactionTerm", true);
   b.system().add(std::make_unique<MovingSupport>(name, beam, xi, f, opt, b.dofs()));
   t.noChildren();
 }
@@ -150,7 +170,42 @@ void guideTag(const Tag& t, SceneBuilder& b) {
   opt.openingTerm = t.flag("openingTerm", true);
   opt.fixRotation = t.flag("fixRotation", false);
   FrameSpec f = groundFrame(o[0], o[1], std::atan2(dir[1], dir[0]));
+  mountOnBody(t, b, f);
   b.system().add(std::make_unique<PrismaticGuide>(name, beam, d, f, opt, b.dofs()));
+  t.noChildren();
+}
+
+// Marker <suffix>: on body<suffix>, on a beam node (beam<suffix> with xi<suffix> or
+// at<suffix>), or on ground; point<suffix> and angle<suffix> in the parent frame.
+MarkerSpec readMarker(const Tag& t, SceneBuilder& b, const std::string& sfx) {
+  const auto p = t.vector("point" + sfx, {0.0, 0.0});
+  const double a = t.number("angle" + sfx, 0.0);
+  if (t.has("body" + sfx)) {
+    if (t.has("beam" + sfx)) t.fail("beam" + sfx, "give either body" + sfx + " or beam" + sfx);
+    return MarkerSpec::body(b.ref<RigidBody2D>(t, "body" + sfx, "rigidBody"), p[0], p[1], a);
+  }
+  if (t.has("beam" + sfx)) {
+    Beam2D& beam = b.ref<Beam2D>(t, "beam" + sfx, "beam or slidingBeam");
+    return MarkerSpec::beamNode(beam, readXi(t, beam, true, sfx), p[0], p[1], a);
+  }
+  return MarkerSpec::ground(p[0], p[1], a);
+}
+
+void jointTag(const Tag& t, SceneBuilder& b) {
+  const std::string name = b.newName(t);
+  const std::string type = t.choice("type", {"revolute", "rigid", "prismatic"}, "revolute");
+  const Joint::Type jt = type == "revolute" ? Joint::Type::Revolute : type == "rigid" ? Joint::Type::Rigid : Joint::Type::Prismatic;
+  MarkerSpec m1 = readMarker(t, b, "1"), m2 = readMarker(t, b, "2");
+  b.system().add(std::make_unique<Joint>(name, jt, m1, m2, t.number("angleOffset", 0.0), b.dofs()));
+  t.noChildren();
+}
+
+void springTag(const Tag& t, SceneBuilder& b) {
+  const std::string name = b.newName(t);
+  MarkerSpec m1 = readMarker(t, b, "1"), m2 = readMarker(t, b, "2");
+  std::optional<double> l0;
+  if (t.has("length0")) l0 = t.number("length0");
+  b.system().add(std::make_unique<SpringDamper>(name, m1, m2, t.number("k"), t.number("c", 0.0), l0));
   t.noChildren();
 }
 
@@ -180,6 +235,10 @@ void constraintSensorTag(const Tag& t, SceneBuilder& b) {
     b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *p, lambda));
   } else if (auto* s = dynamic_cast<MovingSupport*>(c)) {
     b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *s, checkedFields(t, ReactionSensor::supportFields())));
+  } else if (auto* j = dynamic_cast<Joint*>(c)) {
+    b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *j));
+  } else if (auto* sd = dynamic_cast<SpringDamper*>(c)) {
+    b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *sd));
   } else if (auto* g = dynamic_cast<PrismaticGuide*>(c)) {
     b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *g, checkedFields(t, ReactionSensor::guideFields())));
   } else {
@@ -197,6 +256,8 @@ void registerConstraintTags(TagRegistry& r) {
   r.add("section", sectionTag);
   r.add("movingSupport", movingSupportTag);
   r.add("prismaticGuide", guideTag);
+  r.add("joint", jointTag);
+  r.add("springDamper", springTag);
   r.addSensor("constraint", constraintSensorTag);
 }
 

@@ -36,6 +36,11 @@ struct ElementEnergy {
   double kinetic = 0, strain = 0;
 };
 
+/// Linear momentum (px, py) [kg m/s] and angular momentum about the origin L [kg m²/s].
+struct Momentum {
+  double px = 0, py = 0, L = 0;
+};
+
 /// Residual convention (formulation.md §4): r = inertia + internal − external + C_Qᵀλ,
 /// and for a multiplier row r = C(Q, t). A component adds its share to the unified
 /// residual vector and its tangent blocks to the iteration matrix.
@@ -64,6 +69,10 @@ class Component {
 
   virtual WorkChannel workChannel() const { return WorkChannel::Internal; }
   virtual ElementEnergy energy(const Eval&) const { return {}; }
+  virtual Momentum momentum(const Eval&) const { return {}; }
+  /// Throws InputError when the initial state violates what the component requires
+  /// (a joint whose markers do not meet); called once the initial state is set.
+  virtual void checkInitial(const Eval&) const {}
   /// Throws NumericalError when the state is outside the component's valid range
   /// (for example a collapsed variable domain).
   virtual void checkState(const Eval&) const {}

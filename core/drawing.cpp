@@ -10,6 +10,14 @@ int Drawing::addPoint(double x, double y) {
   return numPoints() - 1;
 }
 
+int Drawing::addCell(CellType type, const std::vector<int>& points) {
+  for (int p : points) require(p >= 0 && p < numPoints(), "Drawing::addCell: bad point index");
+  cellType_.push_back(type);
+  conn_.insert(conn_.end(), points.begin(), points.end());
+  offsets_.push_back(static_cast<int>(conn_.size()));
+  return numCells() - 1;
+}
+
 int Drawing::addCell(CellType type, std::initializer_list<int> points) {
   for (int p : points) require(p >= 0 && p < numPoints(), "Drawing::addCell: bad point index");
   cellType_.push_back(type);

@@ -19,6 +19,7 @@ class Drawing {
   int addPoint(double x, double y);
   /// Adds a cell on existing points; returns its index.
   int addCell(CellType type, std::initializer_list<int> points);
+  int addCell(CellType type, const std::vector<int>& points);
   /// Sets a point-data value (all arrays default to 0 where not set).
   void setPoint(const std::string& array, int point, std::initializer_list<double> v);
   void setCell(const std::string& array, int cell, std::initializer_list<double> v);

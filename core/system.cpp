@@ -27,12 +27,14 @@ void System::finalize() {
   assembler_.finalize();
 }
 
-State System::makeState(double t) const {
+State System::makeState(double t, bool check) const {
   require(finalized(), "System::makeState before finalize()");
   State s(size());
   s.t = t;
   for (const auto& c : components_) c->initialize(s);
   applyDriven(s);
+  if (check)
+    for (const auto& c : components_) c->checkInitial(s.eval());
   return s;
 }
 
@@ -78,6 +80,17 @@ ElementEnergy System::energy(const Eval& e) const {
 }  // namespace slidebeam
 
 namespace slidebeam {
+
+Momentum System::momentum(const Eval& e) const {
+  Momentum m;
+  for (const auto& c : components_) {
+    const Momentum x = c->momentum(e);
+    m.px += x.px;
+    m.py += x.py;
+    m.L += x.L;
+  }
+  return m;
+}
 
 void System::draw(const Eval& e, Drawing& d) const {
   for (std::size_t k = 0; k < components_.size(); ++k) {

@@ -41,8 +41,10 @@ class System {
   int nUnknowns() const { return dofs_.nUnknowns(); }
   int size() const { return dofs_.size(); }
 
-  /// A zero state of the right size at time t.
-  State makeState(double t = 0) const;
+  /// The initial state at time t: components' initial values, driven coordinates on
+  /// their functions; with `check`, components verify it (InputError, e.g. a joint
+  /// whose markers do not meet). Tests of tangents on arbitrary states skip the check.
+  State makeState(double t = 0, bool check = true) const;
   /// Sets value, rate and acceleration of every driven coordinate at s.t.
   void applyDriven(State& s) const;
 
@@ -57,6 +59,8 @@ class System {
   void checkState(const Eval& e) const;
   /// Total kinetic and strain energy [J].
   ElementEnergy energy(const Eval& e) const;
+  /// Total linear and angular momentum.
+  Momentum momentum(const Eval& e) const;
   /// Draws every component; point and cell data "object" hold the component's number.
   void draw(const Eval& e, Drawing& d) const;
 

@@ -98,6 +98,33 @@ void Beam2D::initialize(State& s) const {
   }
 }
 
+std::array<double, 3> Beam2D::materialVelocity(int e, double s, const Eval& ev) const {
+  double qd[6];
+  gather(e, ev.zd, qd);
+  return {(1 - s) * qd[0] + s * qd[3], (1 - s) * qd[1] + s * qd[4], (1 - s) * qd[2] + s * qd[5]};
+}
+
+Momentum Beam2D::momentum(const Eval& ev) const {
+  Momentum m;
+  const double g = 0.5 / std::sqrt(3.0);
+  double q[6];
+  for (int e = 0; e < numElements(); ++e) {
+    gather(e, ev.z, q);
+    const Element& E = elements_[e];
+    const double w = 0.5 * E.h * stretchFactor(e, ev);
+    for (double s : {0.5 - g, 0.5 + g}) {
+      const double xi = nodes_[E.a].xi + s * E.h;
+      const auto v = materialVelocity(e, s, ev);
+      const auto vg = toGlobal(v[0], v[1]);
+      const auto r = position(xi, (1 - s) * q[0] + s * q[3], (1 - s) * q[1] + s * q[4], ev);
+      m.px += w * section_.rhoA * vg[0];
+      m.py += w * section_.rhoA * vg[1];
+      m.L += w * (section_.rhoA * (r[0] * vg[1] - r[1] * vg[0]) + section_.rhoI * v[2]);
+    }
+  }
+  return m;
+}
+
 std::string Beam2D::coordinateLabel(int i) const {
   static const char* names[3] = {"u1", "u2", "theta"};
   const int n = i / 3;

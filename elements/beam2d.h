@@ -76,6 +76,9 @@ class Beam2D : public Component {
   void addInitialField(int domain, int comp, std::shared_ptr<Expression> value,
                        std::shared_ptr<Expression> rate);
   void initialize(State& s) const override;
+  /// Linear and angular momentum of the material, ∫ ρA ṙ dX and ∫ (r × ρA ṙ + ρI θ̇) dX,
+  /// by 2-point Gauss (exact for linear elements).
+  Momentum momentum(const Eval& e) const override;
   std::string coordinateLabel(int i) const override;
   void draw(const Eval& e, Drawing& d) const override;
 
@@ -89,6 +92,10 @@ class Beam2D : public Component {
     const int* ib = &nodeIdx_[3 * elements_[e].b];
     for (int c = 0; c < 3; ++c) { out[c] = v[ia[c]]; out[3 + c] = v[ib[c]]; }
   }
+  /// Velocity (u̇1, u̇2, θ̇) of the material at local position s ∈ [0, 1] of element e
+  /// (beam frame), and dX/dξ of the element. Material elements: interpolated rates.
+  virtual std::array<double, 3> materialVelocity(int e, double s, const Eval& ev) const;
+  virtual double stretchFactor(int e, const Eval& ev) const { return 1.0; }
   /// Extra per-cell data for drawing (domain numbers etc.).
   virtual void drawCellData(int e, int cell, Drawing& d) const {}
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "elements/rigid_body2d.h"
 #include "elements/sliding_beam2d.h"
 
 namespace slidebeam {
@@ -60,7 +61,13 @@ void BeamSensor::evaluate(const SensorContext& c, std::vector<double>& out) cons
     out.insert(out.end(), fields_.size(), std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  const Beam2D::Field f = beam_.field(xi, e);
+  Beam2D::Field f = beam_.field(xi, e);
+  if (frame_) {  // position relative to the body, in its axes
+    const double bx = e.z[frame_->index(0)], by = e.z[frame_->index(1)], ph = e.z[frame_->index(2)];
+    const double dx = f.x - bx, dy = f.y - by, c = std::cos(ph), s = std::sin(ph);
+    f.x = c * dx + s * dy;
+    f.y = -s * dx + c * dy;
+  }
   double X = f.X;
   if (where_ == Where::Boundary)
     X = e.z[static_cast<const SlidingBeam2D&>(beam_).boundaryIndex(static_cast<int>(value_))];

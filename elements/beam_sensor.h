@@ -19,6 +19,8 @@ class BeamSensor final : public Sensor {
   void evaluate(const SensorContext& c, std::vector<double>& out) const override;
   /// Valid field names for a location kind.
   static std::vector<std::string> validFields(Where w);
+  /// Report x, y in the frame of a rigid body (relative to its centre, along its axes).
+  void setFrame(const class RigidBody2D* body) { frame_ = body; }
 
  private:
   double locate(const Eval& e) const;  // ξ of the sensed point, NaN if none
@@ -26,6 +28,7 @@ class BeamSensor final : public Sensor {
   Where where_;
   double value_;
   std::vector<std::string> fields_;
+  const class RigidBody2D* frame_ = nullptr;
 };
 
 }  // namespace slidebeam

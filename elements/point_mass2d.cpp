@@ -38,6 +38,11 @@ ElementEnergy PointMass2D::energy(const Eval& e) const {
   return {0.5 * m_ * (e.zd[idx_[0]] * e.zd[idx_[0]] + e.zd[idx_[1]] * e.zd[idx_[1]]), 0.0};
 }
 
+Momentum PointMass2D::momentum(const Eval& e) const {
+  const double x = e.z[idx_[0]], y = e.z[idx_[1]], vx = e.zd[idx_[0]], vy = e.zd[idx_[1]];
+  return {m_ * vx, m_ * vy, m_ * (x * vy - y * vx)};
+}
+
 void PointMass2D::draw(const Eval& e, Drawing& d) const {
   const int p = d.addPoint(e.z[idx_[0]], e.z[idx_[1]]);
   d.addCell(Drawing::CellType::Vertex, {p});

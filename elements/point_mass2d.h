@@ -19,6 +19,7 @@ class PointMass2D final : public Component {
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   ElementEnergy energy(const Eval& e) const override;
+  Momentum momentum(const Eval& e) const override;
   void draw(const Eval& e, Drawing& d) const override;
   std::string coordinateLabel(int i) const override;
 

@@ -53,17 +53,18 @@ int parseDomain(const Tag& t, const std::string& attr, const SlidingBeam2D& beam
   t.fail(attr, "slidingBeam '" + beam.name() + "' has no domain '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
-double readXi(const Tag& t, const Beam2D& beam, bool nodeRequired) {
+double readXi(const Tag& t, const Beam2D& beam, bool nodeRequired, const std::string& suffix) {
   double xi;
-  std::string attr = "xi";
-  if (t.has("at")) {
+  std::string attr = "xi" + suffix;
+  const std::string at = "at" + suffix;
+  if (t.has(at)) {
     const auto* sb = dynamic_cast<const SlidingBeam2D*>(&beam);
-    if (!sb) t.fail("at", "boundaries exist on slidingBeam only; use xi");
-    if (t.has("xi")) t.fail("at", "give either xi or at, not both");
-    xi = sb->boundaryXi(parseBoundary(t, "at", *sb));
-    attr = "at";
+    if (!sb) t.fail(at, "boundaries exist on slidingBeam only; use " + attr);
+    if (t.has(attr)) t.fail(at, "give either " + attr + " or " + at + ", not both");
+    xi = sb->boundaryXi(parseBoundary(t, at, *sb));
+    attr = at;
   } else {
-    xi = t.number("xi");
+    xi = t.number(attr);
   }
   const double tol = 1e-9 * std::max(1.0, beam.xiEnd() - beam.xiBegin());
   if (xi < beam.xiBegin() - tol || xi > beam.xiEnd() + tol) {

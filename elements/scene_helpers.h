@@ -14,6 +14,7 @@ int parseBoundary(const Tag& t, const std::string& attr, const SlidingBeam2D& be
 int parseDomain(const Tag& t, const std::string& attr, const SlidingBeam2D& beam);
 /// ξ from attribute `xi`, or from `at` (a boundary name) on sliding beams; checked
 /// against the beam's range. With `nodeRequired`, ξ must be a node.
-double readXi(const Tag& t, const Beam2D& beam, bool nodeRequired);
+/// `suffix` selects attributes xi<suffix>/at<suffix> (joints: "1", "2").
+double readXi(const Tag& t, const Beam2D& beam, bool nodeRequired, const std::string& suffix = "");
 
 }  // namespace slidebeam

@@ -9,7 +9,10 @@
 #include "elements/beam_sensor.h"
 #include "elements/loads/distributed_load.h"
 #include "elements/loads/point_load.h"
+#include "elements/loads/body_load.h"
 #include "elements/point_mass2d.h"
+#include "elements/rigid_body2d.h"
+#include "elements/body_sensor.h"
 #include "elements/scene_helpers.h"
 #include "elements/sliding_beam2d.h"
 
@@ -176,13 +179,17 @@ void gravityTag(const Tag& t, SceneBuilder& b) {
       b.system().add(std::make_unique<DistributedLoad>(n, *beam, 0, beam->numElements() - 1,
                                                        std::array<double, 3>{m * g[0], m * g[1], 0.0}, scale));
       ++k;
+    } else if (auto* rb = dynamic_cast<RigidBody2D*>(c)) {
+      b.system().add(std::make_unique<NodalLoad>(n, std::vector<CoordId>{rb->coord(0), rb->coord(1)},
+                                                 std::vector<double>{rb->mass() * g[0], rb->mass() * g[1]}, scale));
+      ++k;
     } else if (auto* pm = dynamic_cast<PointMass2D*>(c)) {
       b.system().add(std::make_unique<NodalLoad>(n, std::vector<CoordId>{pm->coord(0), pm->coord(1)},
                                                  std::vector<double>{pm->mass() * g[0], pm->mass() * g[1]}, scale));
       ++k;
     }
   }
-  if (k == 0) t.fail("", "no beam or mass is defined before <gravity>");
+  if (k == 0) t.fail("", "no beam, mass or rigid body is defined before <gravity>");
   t.noChildren();
 }
 
@@ -190,6 +197,71 @@ void pointMassTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   const auto p = t.vector("position", 2);
   b.system().add(std::make_unique<PointMass2D>(name, t.positive("m"), p[0], p[1], b.dofs()));
+  t.noChildren();
+}
+
+void rigidBodyTag(const Tag& t, SceneBuilder& b) {
+  const std::string name = b.newName(t);
+  const auto p = t.vector("position", {0.0, 0.0});
+  RigidBody2D::Shape shape;
+  const std::string kind = t.choice("shape", {"box", "circle", "polygon"}, "box");
+  if (kind == "box") {
+    const auto sz = t.vector("size", {0.2, 0.2});
+    shape.w = sz[0];
+    shape.h = sz[1];
+  } else if (kind == "circle") {
+    shape.kind = RigidBody2D::Shape::Kind::Circle;
+    shape.r = t.positive("radius");
+  } else {
+    shape.kind = RigidBody2D::Shape::Kind::Polygon;
+    std::istringstream is(t.str("points"));
+    std::string item;
+    while (std::getline(is, item, ';')) {
+      std::istringstream it(item);
+      std::string a, c;
+      if (!(it >> a)) continue;
+      if (!(it >> c)) t.fail("points", "write points as 'x y; x y; ...'");
+      try {
+        shape.points.push_back({evaluate(a, t.params()), evaluate(c, t.params())});
+      } catch (const InputError& e) {
+        t.fail("points", e.what());
+      }
+    }
+    if (shape.points.size() < 3) t.fail("points", "a polygon needs at least three points");
+  }
+  auto body = std::make_unique<RigidBody2D>(name, t.positive("m"), t.positive("J"),
+                                            std::array<double, 3>{p[0], p[1], t.number("angle", 0.0)}, shape, b.dofs());
+  const auto v = t.vector("velocity", {0.0, 0.0});
+  body->setInitialRates({v[0], v[1], t.number("omega", 0.0)});
+  b.system().add(std::move(body));
+  t.noChildren();
+}
+
+void bodyLoadTag(const Tag& t, SceneBuilder& b) {
+  const std::string name = b.newName(t);
+  auto& body = b.ref<RigidBody2D>(t, "body", "rigidBody");
+  const auto p = t.vector("point", {0.0, 0.0});
+  b.system().add(std::make_unique<BodyLoad>(name, body, std::array<double, 3>{t.number("F1", 0.0), t.number("F2", 0.0), t.number("M", 0.0)},
+                                            std::array<double, 2>{p[0], p[1]}, t.timeFunction("scale")));
+  t.noChildren();
+}
+
+void bodySensorTag(const Tag& t, SceneBuilder& b) {
+  auto& body = b.ref<RigidBody2D>(t, "body", "rigidBody");
+  const auto valid = BodySensor::validFields();
+  std::vector<std::string> fields = t.has("fields") ? t.words("fields") : valid;
+  for (const auto& f : fields)
+    if (std::find(valid.begin(), valid.end(), f) == valid.end()) {
+      const std::string near = nearestName(f, valid);
+      t.fail("fields", "unknown field '" + f + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+  b.scene().sensors.push_back(std::make_unique<BodySensor>(t.id(), body, fields));
+  t.noChildren();
+}
+
+void momentumSensorTag(const Tag& t, SceneBuilder& b) {
+  t.flag("momentum", true);
+  b.scene().sensors.push_back(std::make_unique<MomentumSensor>(t.id()));
   t.noChildren();
 }
 
@@ -223,7 +295,9 @@ void beamSensorTag(const Tag& t, SceneBuilder& b) {
       const std::string near = nearestName(f, valid);
       t.fail("fields", "unknown field '" + f + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
     }
-  b.scene().sensors.push_back(std::make_unique<BeamSensor>(t.id(), beam, where, value, fields));
+  auto sensor = std::make_unique<BeamSensor>(t.id(), beam, where, value, fields);
+  if (t.has("frame")) sensor->setFrame(&b.ref<RigidBody2D>(t, "frame", "rigidBody"));
+  b.scene().sensors.push_back(std::move(sensor));
   t.noChildren();
 }
 
@@ -237,6 +311,10 @@ void registerElementTags(TagRegistry& r) {
   r.add("pointLoad", pointLoadTag);
   r.add("gravity", gravityTag);
   r.add("pointMass", pointMassTag);
+  r.add("rigidBody", rigidBodyTag);
+  r.add("bodyLoad", bodyLoadTag);
+  r.addSensor("body", bodySensorTag);
+  r.addSensor("momentum", momentumSensorTag);
   r.addSensor("beam", beamSensorTag);
 }
 

@@ -194,6 +194,23 @@ Beam2D::Stretch SlidingBeam2D::stretch(int e) const {
   return {elemIdx_[e][6], elemIdx_[e][7], D.xi1 - D.xi0, D.xi0, D.xi1};
 }
 
+// U̇ = ∂Ũ/∂t + (∂Ũ/∂ξ) ṽ with ṽ = [Ẋ_{i+1}(ξ_i − ξ) − Ẋ_i(ξ_{i+1} − ξ)]/l (P-31).
+std::array<double, 3> SlidingBeam2D::materialVelocity(int e, double s, const Eval& ev) const {
+  double Q[8], Qd[8];
+  gather8(e, ev.z, Q);
+  gather8(e, ev.zd, Qd);
+  const Domain& D = domains_[elements_[e].domain];
+  const double xi = nodes_[elements_[e].a].xi + s * elements_[e].h, l = Q[6] - Q[7];
+  const double vt = (Qd[6] * (D.xi0 - xi) - Qd[7] * (D.xi1 - xi)) / l;
+  std::array<double, 3> v;
+  for (int c = 0; c < 3; ++c) v[c] = (1 - s) * Qd[c] + s * Qd[3 + c] + (Q[3 + c] - Q[c]) / elements_[e].h * vt;
+  return v;
+}
+
+double SlidingBeam2D::stretchFactor(int e, const Eval& ev) const {
+  return (ev.z[elemIdx_[e][6]] - ev.z[elemIdx_[e][7]]) / consts_[e].l0;
+}
+
 std::array<double, 2> SlidingBeam2D::position(double xi, double u1, double u2, const Eval& ev) const {
   const double X = materialCoordinate(xi, ev);
   const auto g = toGlobal(X + u1, u2);

@@ -85,6 +85,8 @@ class SlidingBeam2D final : public Beam2D {
   std::array<double, 2> position(double xi, double u1, double u2, const Eval& e) const override;
   std::array<double, 2> toBeamFrame(double fx, double fy) const override;
   std::array<double, 2> toGlobal(double u1, double u2) const override;
+  std::array<double, 3> materialVelocity(int e, double s, const Eval& ev) const override;
+  double stretchFactor(int e, const Eval& ev) const override;
   /// Unified indices of element e: (q(6), X_{i+1}, X_i).
   const std::array<int, 8>& elementIndices(int e) const { return elemIdx_[e]; }
   /// Origin P0 [m] of the beam frame (global).

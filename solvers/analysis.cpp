@@ -46,6 +46,7 @@ bool DynamicAnalysis::run(Scene& scene, State& s, Output& out, RunControl& rc) {
       if (rc.progress) rc.progress((x.t - tStart) / (tEnd_ - tStart), x.t);
     }, rc.stop);
   } catch (...) {
+    rc.counters.solverSeconds += seconds(t0) - outSeconds;
     const IntegratorStats& st = ti.stats();
     rc.counters.steps += st.steps;
     rc.counters.newtonIterations += st.newton.iterations;

@@ -67,7 +67,7 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
         return false;
       }
       fail.increment = n;
-      if (it > 1) {
+      if (prev > 0) {  // prev = 0: first increment with this matrix
         const double theta = n / prev;
         // A stale matrix that stops contracting is refreshed. With a fresh matrix Newton
         // may be non-monotone far from the solution: only late growth counts as divergence.
@@ -79,6 +79,15 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
         }
         eta = theta < 1.0 ? theta / (1.0 - theta) : 1e6;
         if (theta > opt_.refreshRate) refreshNext_ = true;
+        // A stale matrix that contracts slowly is refreshed at the current iterate
+        // (from here the iteration converges quadratically).
+        if (opt_.modified && !fresh_ && theta > 0.2) {
+          x += dx_;
+          refresh(p, x);
+          prev = 0;
+          eta = 1.0;
+          continue;
+        }
       }
       x += dx_;
       // Accept when the estimated remaining error is within tolerance, or when the
@@ -89,7 +98,6 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       }
       prev = n;
     }
-    if (std::getenv("SLIDEBEAM_DEBUG_NEWTON")) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
     if (!restart) {
       fail.reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
       fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);

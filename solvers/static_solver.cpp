@@ -40,6 +40,9 @@ const StaticStats& StaticSolver::stats() const {
 
 void StaticSolver::solve(State& s, const std::function<void(const State&, double)>& loadStep) {
   sys_.applyDriven(s);
+  // Statics is at rest; initial rates given by the scene are kept for a following
+  // dynamic analysis (e.g. a model moving as a whole).
+  const Eigen::VectorXd rates = s.zd;
   s.zd.setZero();
   s.zdd.setZero();
   double done = 0.0, inc = 1.0 / opt_.loadSteps;
@@ -84,6 +87,8 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
     ++stats_.loadSteps;
     if (loadStep) loadStep(s, done);
   }
+  s.zd = rates;
+  sys_.applyDriven(s);
 }
 
 }  // namespace slidebeam

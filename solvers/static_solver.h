@@ -24,8 +24,8 @@ struct StaticStats {
 class StaticSolver {
  public:
   StaticSolver(System& sys, StaticOptions opt);
-  /// Solves at time s.t, starting from s; rates and accelerations are set to zero
-  /// (driven coordinates at their values at s.t). `loadStep` is called after each
+  /// Solves at time s.t, starting from s, with zero rates and accelerations (driven
+  /// coordinates at their values at s.t); afterwards the initial rates of s are restored. `loadStep` is called after each
   /// converged increment with its load factor. Throws NumericalError.
   void solve(State& s, const std::function<void(const State&, double)>& loadStep = {});
   const StaticStats& stats() const;
