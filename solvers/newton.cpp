@@ -56,7 +56,15 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       dx_ = -r_;
       linear_->solve(dx_.data());
       const double n = norm(dx_, x, nq);
-      if (debug) std::fprintf(stderr, "  it %d |dx| %.3e |r| %.3e\n", it, n, r_.cwiseAbs().maxCoeff());
+      if (debug) {
+        int worst = 0;
+        double wv = 0;
+        for (int i = 0; i < nq; ++i) {
+          const double v = std::abs(dx_[i]) / (opt_.atol + opt_.rtol * std::abs(x[i]));
+          if (v > wv) { wv = v; worst = i; }
+        }
+        std::fprintf(stderr, "  it %d |dx| %.3e |r| %.3e worst unknown %d\n", it, n, r_.cwiseAbs().maxCoeff(), worst);
+      }
       if (!std::isfinite(n)) {  // NaN or Inf in the residual propagates to the increment
         fail.increment = n;
         fail.residual = std::numeric_limits<double>::infinity();
