@@ -19,7 +19,8 @@ TEST(Render, PvbatchRendersFrameAndOverlayToPng) {
   for (const std::string& mode : {std::string("--frame 0 --color N"), std::string("--overlay --every 2")}) {
     const std::string png = dir + "/r" + std::to_string(mode.size()) + ".png";
     const std::string cmd = "xvfb-run -a pvbatch " + script + " " + pvd + " " + mode + " -o " + png + " > " + dir + "/render.log 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    // xvfb-run -a occasionally loses the race for a free display: one retry.
+    if (std::system(cmd.c_str()) != 0) ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     ASSERT_TRUE(std::filesystem::exists(png));
     EXPECT_GT(std::filesystem::file_size(png), 2000u);
   }
