@@ -30,6 +30,8 @@ struct FrameSpec {
   double angleAt(double t) const { return angle + (gangle ? gangle->eval(t).p : 0.0); }
 };
 
+struct Eval;
+
 namespace kernels {
 
 /// Origin (ox, oy) [m] and angle [rad] of the frame, global. qb = body (x, y, φ).
@@ -51,4 +53,8 @@ void framePose(const FrameSpec& F, const S* qb, double t, S& ox, S& oy, S& ang) 
 }
 
 }  // namespace kernels
+
+/// Origin and angle of the frame at the state of e (double precision, for drawing).
+std::array<double, 3> framePoseAt(const FrameSpec& F, const Eval& e);
+
 }  // namespace slidebeam

@@ -74,11 +74,7 @@ std::string MovingSupport::multiplierLabel(int i) const {
 }
 
 void MovingSupport::draw(const Eval& e, Drawing& d) const {
-  double qb[3] = {0, 0, 0};
-  for (int c = 0; c < 3; ++c)
-    if (frame_.body[c] >= 0) qb[c] = e.z[frame_.body[c]];
-  double ox, oy, ang;
-  kernels::framePose(frame_, qb, e.t, ox, oy, ang);
+  const auto [ox, oy, ang] = framePoseAt(frame_, e);
   // A small triangle under the support point, pointing at it.
   const double s = 0.02 * std::max(1e-3, beam_.xiEnd() - beam_.xiBegin());
   const double nx = -std::sin(ang), ny = std::cos(ang), tx = std::cos(ang), ty = std::sin(ang);

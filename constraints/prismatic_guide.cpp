@@ -85,11 +85,7 @@ std::string PrismaticGuide::multiplierLabel(int i) const {
 }
 
 void PrismaticGuide::draw(const Eval& e, Drawing& d) const {
-  double qb[3] = {0, 0, 0};
-  for (int c = 0; c < 3; ++c)
-    if (frame_.body[c] >= 0) qb[c] = e.z[frame_.body[c]];
-  double ox, oy, ang;
-  kernels::framePose(frame_, qb, e.t, ox, oy, ang);
+  const auto [ox, oy, ang] = framePoseAt(frame_, e);
   // A sleeve: two lines parallel to the axis, from the opening back over the inside length.
   const double len = std::abs(beam_.domainLength(domain_, e)) + 0.0;
   const double dx = std::cos(ang), dy = std::sin(ang), nx = -dy, ny = dx;

@@ -209,17 +209,6 @@ void springTag(const Tag& t, SceneBuilder& b) {
   t.noChildren();
 }
 
-std::vector<std::string> checkedFields(const Tag& t, const std::vector<std::string>& valid) {
-  if (!t.has("fields")) return valid;
-  auto f = t.words("fields");
-  for (const auto& x : f)
-    if (std::find(valid.begin(), valid.end(), x) == valid.end()) {
-      const std::string near = nearestName(x, valid);
-      t.fail("fields", "unknown field '" + x + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-    }
-  return f;
-}
-
 void constraintSensorTag(const Tag& t, SceneBuilder& b) {
   const std::string n = t.str("constraint");
   Component* c = b.system().find(n);
@@ -234,13 +223,13 @@ void constraintSensorTag(const Tag& t, SceneBuilder& b) {
     }
     b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *p, lambda));
   } else if (auto* s = dynamic_cast<MovingSupport*>(c)) {
-    b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *s, checkedFields(t, ReactionSensor::supportFields())));
+    b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *s, t.fields("fields", ReactionSensor::supportFields())));
   } else if (auto* j = dynamic_cast<Joint*>(c)) {
     b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *j));
   } else if (auto* sd = dynamic_cast<SpringDamper*>(c)) {
     b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *sd));
   } else if (auto* g = dynamic_cast<PrismaticGuide*>(c)) {
-    b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *g, checkedFields(t, ReactionSensor::guideFields())));
+    b.scene().sensors.push_back(std::make_unique<ReactionSensor>(t.id(), *g, t.fields("fields", ReactionSensor::guideFields())));
   } else {
     t.fail("constraint", "'" + n + "' is a " + c->kind() + ", which has no reactions");
   }

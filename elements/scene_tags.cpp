@@ -248,14 +248,7 @@ void bodyLoadTag(const Tag& t, SceneBuilder& b) {
 
 void bodySensorTag(const Tag& t, SceneBuilder& b) {
   auto& body = b.ref<RigidBody2D>(t, "body", "rigidBody");
-  const auto valid = BodySensor::validFields();
-  std::vector<std::string> fields = t.has("fields") ? t.words("fields") : valid;
-  for (const auto& f : fields)
-    if (std::find(valid.begin(), valid.end(), f) == valid.end()) {
-      const std::string near = nearestName(f, valid);
-      t.fail("fields", "unknown field '" + f + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-    }
-  b.scene().sensors.push_back(std::make_unique<BodySensor>(t.id(), body, fields));
+  b.scene().sensors.push_back(std::make_unique<BodySensor>(t.id(), body, t.fields("fields", BodySensor::validFields())));
   t.noChildren();
 }
 
@@ -288,13 +281,8 @@ void beamSensorTag(const Tag& t, SceneBuilder& b) {
     ++kinds;
   }
   if (kinds != 1) t.fail("", "a beam sensor needs exactly one of xi, at, boundary, axial, material, domain");
-  std::vector<std::string> fields = where == W::Domain && !t.has("fields") ? std::vector<std::string>{"length"} : t.words("fields");
-  const auto valid = BeamSensor::validFields(where);
-  for (const auto& f : fields)
-    if (std::find(valid.begin(), valid.end(), f) == valid.end()) {
-      const std::string near = nearestName(f, valid);
-      t.fail("fields", "unknown field '" + f + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-    }
+  if (where != W::Domain) t.str("fields");  // required: which of u1 u2 theta X x y
+  const std::vector<std::string> fields = t.fields("fields", BeamSensor::validFields(where));
   auto sensor = std::make_unique<BeamSensor>(t.id(), beam, where, value, fields);
   if (t.has("frame")) sensor->setFrame(&b.ref<RigidBody2D>(t, "frame", "rigidBody"));
   b.scene().sensors.push_back(std::move(sensor));

@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -127,6 +128,17 @@ std::vector<std::string> Tag::words(const std::string& a) const {
   while (is >> s) w.push_back(s);
   if (w.empty()) fail(a, "is empty");
   return w;
+}
+
+std::vector<std::string> Tag::fields(const std::string& a, const std::vector<std::string>& valid) const {
+  if (!has(a)) return valid;
+  auto f = words(a);
+  for (const auto& x : f)
+    if (std::find(valid.begin(), valid.end(), x) == valid.end()) {
+      const std::string near = nearestName(x, valid);
+      fail(a, "unknown field '" + x + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+  return f;
 }
 
 std::string Tag::choice(const std::string& a, const std::vector<std::string>& choices, const std::string& def) const {

@@ -46,6 +46,9 @@ class Tag {
   std::vector<double> vector(const std::string& a, std::vector<double> def) const;
   /// Blank-separated words.
   std::vector<std::string> words(const std::string& a) const;
+  /// Blank-separated names, each one of `valid` (with a suggestion otherwise); all of
+  /// `valid` when the attribute is absent.
+  std::vector<std::string> fields(const std::string& a, const std::vector<std::string>& valid) const;
   /// One of `choices`.
   std::string choice(const std::string& a, const std::vector<std::string>& choices, const std::string& def) const;
   /// An expression of `vars` (e.g. {"t"} or {"xi"}), compiled and checked.

@@ -13,11 +13,7 @@
 namespace slidebeam {
 namespace {
 
-double maxDiff(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
+using test::maxDiff;
 
 TEST(AxiallyMovingBeam, AtRestAgreesWithAConventionalPrestrainedBeam) {
   // SBF with n per domain against BeamGE2D with 2n elements; both converge, together.

@@ -62,6 +62,12 @@ Csv runModel(const std::string& model, const Overrides& overrides, std::string* 
   return readCsv(o.outDir + "/sensors.csv");
 }
 
+double maxDiff(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
 Scene loadModel(const std::string& model, const Overrides& overrides) {
   return loadScene(sourcePath(model), overrides, allTags());
 }

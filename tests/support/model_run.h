@@ -26,6 +26,8 @@ Csv runModel(const std::string& model, const Overrides& overrides = {}, std::str
 Scene loadModel(const std::string& model, const Overrides& overrides = {});
 /// Runs a loaded scene into a fresh temporary directory.
 Csv runLoaded(Scene& scene, std::string* outDir = nullptr);
+/// max_i |a_i − b_i| over the common length.
+double maxDiff(const std::vector<double>& a, const std::vector<double>& b);
 /// A fresh temporary directory.
 std::string tempDir(const std::string& prefix);
 

@@ -1,0 +1,16 @@
+#include "constraints/frame.h"
+
+#include "core/component.h"
+
+namespace slidebeam {
+
+std::array<double, 3> framePoseAt(const FrameSpec& F, const Eval& e) {
+  double qb[3] = {0, 0, 0};
+  for (int c = 0; c < 3; ++c)
+    if (F.body[c] >= 0) qb[c] = e.z[F.body[c]];
+  double ox, oy, ang;
+  kernels::framePose(F, qb, e.t, ox, oy, ang);
+  return {ox, oy, ang};
+}
+
+}  // namespace slidebeam
