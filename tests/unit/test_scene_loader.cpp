@@ -98,6 +98,20 @@ TEST(SceneLoader, SlidingBeamDomainErrors) {
                    "<domain name=\"b\" length=\"1\" elements=\"2\"/></slidingBeam>\n" +
                    "<prismaticGuide beam=\"s\" domain=\"c\" opening=\"1 0\"/>"),
               {"test.xml:4:", "attribute 'domain'", "no domain 'c'"});
+  // Domain lengths that do not add up to the stated total length.
+  expectError(wrap("<slidingBeam name=\"s\" length=\"4\" " + sec + "><domain name=\"a\" length=\"1\" elements=\"2\"/>" +
+                   "<domain name=\"b\" length=\"2\" elements=\"2\"/></slidingBeam>"),
+              {"test.xml:3: <slidingBeam> 's': attribute 'length'", "add up to 3"});
+  // A guide on a domain that is not at an end of the beam.
+  expectError(wrap("<slidingBeam name=\"s\" " + sec + "><domain name=\"a\" length=\"1\" elements=\"2\"/>" +
+                   "<domain name=\"m\" length=\"1\" elements=\"2\"/><domain name=\"b\" length=\"1\" elements=\"2\"/></slidingBeam>\n" +
+                   "<prismaticGuide name=\"g\" beam=\"s\" domain=\"m\" opening=\"2 0\"/>"),
+              {"test.xml:4: <prismaticGuide> 'g'", "must be the first or the last domain"});
+  // A spatially fixed section at an outer boundary.
+  expectError(wrap("<slidingBeam name=\"s\" " + sec + "><domain name=\"a\" length=\"1\" elements=\"2\"/>" +
+                   "<domain name=\"b\" length=\"1\" elements=\"2\"/></slidingBeam>\n" +
+                   "<section beam=\"s\" at=\"b.end\" x=\"2\"/>"),
+              {"test.xml:4: <section>", "outer boundary", "depend on the deformation"});
 }
 
 TEST(SceneLoader, ExpressionErrorsInTimeFunctions) {
