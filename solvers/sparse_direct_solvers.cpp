@@ -76,7 +76,6 @@ class UmfpackSolver final : public LinearSolver {
 
   void analyze(const CscMatrix& A) override {
     release();
-    A_ = &A;
     const int st = umfpack_di_symbolic(A.n, A.n, A.colPtr.data(), A.rowIdx.data(), A.values.data(), &sym_,
                                        control_, info_);
     if (st != UMFPACK_OK) throw SingularMatrix("UMFPACK symbolic analysis failed (status " + std::to_string(st) + ")", -1);
@@ -84,7 +83,7 @@ class UmfpackSolver final : public LinearSolver {
 
   void factorize(const CscMatrix& A) override {
     require(sym_ != nullptr, "UmfpackSolver::factorize before analyze");
-    A_ = &A;
+    A_ = A;  // kept: the solve's iterative refinement needs the factorized matrix
     if (num_) umfpack_di_free_numeric(&num_);
     ++count_;
     const int st = umfpack_di_numeric(A.colPtr.data(), A.rowIdx.data(), A.values.data(), sym_, &num_, control_, info_);
@@ -100,8 +99,8 @@ class UmfpackSolver final : public LinearSolver {
 
   void solve(double* b) override {
     require(num_ != nullptr, "UmfpackSolver::solve before factorize");
-    x_.assign(b, b + A_->n);
-    umfpack_di_solve(UMFPACK_A, A_->colPtr.data(), A_->rowIdx.data(), A_->values.data(), b, x_.data(), num_,
+    x_.assign(b, b + A_.n);
+    umfpack_di_solve(UMFPACK_A, A_.colPtr.data(), A_.rowIdx.data(), A_.values.data(), b, x_.data(), num_,
                      control_, info_);
   }
 
@@ -112,7 +111,7 @@ class UmfpackSolver final : public LinearSolver {
   }
   double control_[UMFPACK_CONTROL], info_[UMFPACK_INFO];
   void *sym_ = nullptr, *num_ = nullptr;
-  const CscMatrix* A_ = nullptr;
+  CscMatrix A_;
   std::vector<double> x_;
 };
 

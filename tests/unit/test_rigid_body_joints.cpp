@@ -38,6 +38,8 @@ TEST(RigidBodiesAndJoints, SpringDamperAndBodyLoadTangents) {
     <springDamper k="300" c="7" length0="0.8" body1="a" point1="0.1 0.2" body2="b" point2="0 -0.1"/>
     <springDamper k="50" c="2" point1="0 1" beam2="g" xi2="1"/>
     <bodyLoad body="a" F1="3" F2="-4" M="1" point="0.2 0.5" scale="1 + t"/>
+    <pointMass name="pm" m="0.7" position="0.3 0.9"/>
+    <pointLoad mass="pm" F1="1" F2="2"/>
     <gravity g="0 -9.81"/><static/></scene>)";
   expectExactTangents(xml, 5);
 }
