@@ -33,23 +33,27 @@ TimeValue ExpressionFunction::eval(double t) const {
 
 namespace {
 
-// Adaptive Simpson on [a,b] for a smooth-by-pieces integrand; tolerance absolute.
+// Adaptive Simpson on [a,b] for a smooth-by-pieces integrand; tolerance absolute. The
+// evaluation budget guards against integrands that oscillate faster than any step.
 double simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm,
-               double fb, double whole, double tol, int depth) {
+               double fb, double whole, double tol, int depth, long& budget) {
+  if ((budget -= 2) < 0)
+    throw InputError("the acceleration varies too fast to be integrated (more than 200000 evaluations in one step)");
   const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
   const double flm = f(lm), frm = f(rm);
   const double left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
   const double diff = left + right - whole;
   if (depth <= 0 || std::abs(diff) <= 15 * tol) return left + right + diff / 15;
-  return simpson(f, a, m, fa, flm, fm, left, tol / 2, depth - 1) +
-         simpson(f, m, b, fm, frm, fb, right, tol / 2, depth - 1);
+  return simpson(f, a, m, fa, flm, fm, left, tol / 2, depth - 1, budget) +
+         simpson(f, m, b, fm, frm, fb, right, tol / 2, depth - 1, budget);
 }
 
 double integrate(const std::function<double(double)>& f, double a, double b) {
   if (a == b) return 0.0;
   const double fa = f(a), fb = f(b), fm = f(0.5 * (a + b));
   const double whole = (b - a) / 6 * (fa + 4 * fm + fb);
-  return simpson(f, a, b, fa, fm, fb, whole, 1e-13, 40);
+  long budget = 200000;
+  return simpson(f, a, b, fa, fm, fb, whole, 1e-13, 40, budget);
 }
 
 }  // namespace

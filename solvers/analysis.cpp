@@ -68,12 +68,15 @@ void newtonOptions(const Tag& t, NewtonOptions& n) {
   n.rtol = t.positive("tol", n.rtol);
   n.atol = t.positive("atol", n.rtol);
   n.maxIterations = t.integer("maxIterations", n.maxIterations, 1);
+  if (n.maxIterations > 1000) t.fail("maxIterations", "at most 1000");
 }
 
 void staticTag(const Tag& t, SceneBuilder& b) {
   StaticOptions o;
   o.loadSteps = t.integer("loadSteps", 1, 1);
+  if (o.loadSteps > 1000000) t.fail("loadSteps", "more than 1000000 load steps");
   o.maxBisections = t.integer("maxBisections", o.maxBisections, 0);
+  if (o.maxBisections > 30) t.fail("maxBisections", "at most 30");
   newtonOptions(t, o.newton);
   o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
   for (const auto& a : b.scene().analyses)
@@ -95,6 +98,7 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   if (!(tEnd > tStart)) t.fail("tEnd", "must be after the start time " + std::to_string(tStart));
   if ((tEnd - tStart) / o.dt > 1e8) t.fail("dt", "more than 1e8 steps");
   o.maxHalvings = t.integer("maxHalvings", 0, 0);
+  if (o.maxHalvings > 20) t.fail("maxHalvings", "at most 20 (a step of dt/1e6)");
   o.newton.modified = t.choice("newton", {"modified", "full"}, "modified") == "modified";
   o.newton.refreshRate = t.positive("refreshRate", o.newton.refreshRate);
   newtonOptions(t, o.newton);

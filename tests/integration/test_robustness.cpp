@@ -93,6 +93,21 @@ TEST(Robustness, NonFiniteTimeFunctionStopsTheRun) {
   EXPECT_NE(r.err.find("is not finite"), std::string::npos) << r.err;
 }
 
+TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
+  // An acceleration that oscillates far faster than the step cannot be integrated.
+  const auto r = runCli(writeScene("<scene>" + kCantilever + R"(
+    <fix beam="b" xi="0" coordinates="u2 theta"/>
+    <prescribe beam="b" xi="0" coordinate="u1" acceleration="sin(1e9*t)"/>
+    <dynamic dt="1e-3" tEnd="0.01"/></scene>)"));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("varies too fast"), std::string::npos) << r.err;
+  // Absurd solver settings are refused up front.
+  const auto h = runCli(writeScene("<scene>" + kCantilever + R"(<fix beam="b" xi="0" coordinates="u1 u2 theta"/>
+    <dynamic dt="1e-3" tEnd="0.01" maxHalvings="60"/></scene>)"));
+  EXPECT_EQ(h.code, 2) << h.err;
+  EXPECT_NE(h.err.find("attribute 'maxHalvings': at most 20"), std::string::npos) << h.err;
+}
+
 TEST(Robustness, CollapsingDomainStops) {
   const auto r = runCli(test::sourcePath("models/paper/sliding_spaghetti.xml"), "--set n_in=2 --set n_out=10 --set tEnd=7");
   EXPECT_EQ(r.code, 3) << r.err;
