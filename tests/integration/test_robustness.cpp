@@ -95,10 +95,10 @@ TEST(Robustness, NonFiniteTimeFunctionStopsTheRun) {
 
 TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
   // An acceleration that oscillates far faster than the step cannot be integrated.
-  const auto r = runCli(writeScene("<scene>" + kCantilever + R"(
+  const auto r = runCli(writeScene("<scene>" + kCantilever + R"X(
     <fix beam="b" xi="0" coordinates="u2 theta"/>
     <prescribe beam="b" xi="0" coordinate="u1" acceleration="sin(1e9*t)"/>
-    <dynamic dt="1e-3" tEnd="0.01"/></scene>)"));
+    <dynamic dt="1e-3" tEnd="0.01"/></scene>)X"));
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("varies too fast"), std::string::npos) << r.err;
   // Absurd solver settings are refused up front.
