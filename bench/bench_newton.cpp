@@ -86,7 +86,7 @@ void BM_LinearSolve(benchmark::State& st) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(BM_SystemResidual)->Arg(600)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SystemResidual)->Arg(600)->Arg(30000)->Arg(102000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinearSolve)->Arg(600)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -29,3 +29,9 @@ endif()
 if(SLIDEBEAM_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# OpenMP (GCC's libgomp) parallelizes element loops of large meshes; optional.
+option(SLIDEBEAM_OPENMP "Parallel element loops with OpenMP when available" ON)
+if(SLIDEBEAM_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+endif()

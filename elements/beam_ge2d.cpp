@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/autodiff.h"
+#include "core/parallel.h"
 #include "core/errors.h"
 #include "elements/beam_kernels.h"
 
@@ -72,24 +73,25 @@ void BeamGE2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
 }
 
 void BeamGE2D::addResidual(const Eval& ev, double* r) const {
-  double q[6], qdd[6];
-  for (int e = 0; e < numElements(); ++e) {
+  forEachElement(numElements(), 6, buffer_, [&](int e, double* re) {
+    double q[6], qdd[6];
     gather(e, ev.z, q);
     gather(e, ev.zdd, qdd);
-    double re[6] = {0, 0, 0, 0, 0, 0};
+    for (int i = 0; i < 6; ++i) re[i] = 0.0;
     kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
+  }, [&](int e, const double* re) {
     const int* ia = &nodeIdx_[3 * elements_[e].a];
     const int* ib = &nodeIdx_[3 * elements_[e].b];
     for (int c = 0; c < 3; ++c) {
       r[ia[c]] += re[c];
       r[ib[c]] += re[3 + c];
     }
-  }
+  });
 }
 
 void BeamGE2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {
-  double q[6], qd[6], qdd[6], Je[36];
-  for (int e = 0; e < numElements(); ++e) {
+  forEachElement(numElements(), 36, buffer_, [&](int e, double* Je) {
+    double q[6], qd[6], qdd[6];
     gather(e, ev.z, q);
     gather(e, ev.zd, qd);
     gather(e, ev.zdd, qdd);
@@ -97,8 +99,7 @@ void BeamGE2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, Sparse
     localJacobian<6>(q, qd, qdd, c, [&](const auto* x, const auto*, const auto* xdd, auto* r) {
       kernels::geResidual(section_, h, beta, cb, sb, irho_, x, xdd, r);
     }, Je);
-    J.add(blocks_[e], Je);
-  }
+  }, [&](int e, const double* Je) { J.add(blocks_[e], Je); });
 }
 
 ElementEnergy BeamGE2D::energy(const Eval& ev) const {

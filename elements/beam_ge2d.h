@@ -38,6 +38,7 @@ class BeamGE2D final : public Beam2D {
   std::vector<double> beta_, cb_, sb_;
   std::vector<BlockId> blocks_;
   double irho_[3];
+  mutable std::vector<double> buffer_;  // per-element results of the parallel loops
 };
 
 namespace kernels {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/autodiff.h"
+#include "core/parallel.h"
 #include "core/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
@@ -121,21 +122,22 @@ void SlidingBeam2D::initialize(State& s) const {
 }
 
 void SlidingBeam2D::addResidual(const Eval& ev, double* r) const {
-  double Q[8], Qd[8], Qdd[8];
-  for (int e = 0; e < numElements(); ++e) {
+  forEachElement(numElements(), 8, buffer_, [&](int e, double* re) {
+    double Q[8], Qd[8], Qdd[8];
     gather8(e, ev.z, Q);
     gather8(e, ev.zd, Qd);
     gather8(e, ev.zdd, Qdd);
-    double re[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (int i = 0; i < 8; ++i) re[i] = 0.0;
     kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
+  }, [&](int e, const double* re) {
     const auto& ix = elemIdx_[e];
     for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
-  }
+  });
 }
 
 void SlidingBeam2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {
-  double Q[8], Qd[8], Qdd[8], Je[64];
-  for (int e = 0; e < numElements(); ++e) {
+  forEachElement(numElements(), 64, buffer_, [&](int e, double* Je) {
+    double Q[8], Qd[8], Qdd[8];
     gather8(e, ev.z, Q);
     gather8(e, ev.zd, Qd);
     gather8(e, ev.zdd, Qdd);
@@ -143,8 +145,7 @@ void SlidingBeam2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, S
     localJacobian<8>(Q, Qd, Qdd, c, [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
       kernels::slidingResidual(E, section_, irho_, q, qd, qdd, r, omit_);
     }, Je);
-    J.add(blocks_[e], Je);
-  }
+  }, [&](int e, const double* Je) { J.add(blocks_[e], Je); });
 }
 
 ElementEnergy SlidingBeam2D::energy(const Eval& ev) const {

@@ -113,6 +113,7 @@ class SlidingBeam2D final : public Beam2D {
   double irho_[3];
   double ox_, oy_, cb_, sb_;
   double collapseRatio_ = 1e-3;
+  mutable std::vector<double> buffer_;  // per-element results of the parallel loops
   unsigned omit_ = 0;
 };
 
