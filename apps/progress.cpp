@@ -15,7 +15,7 @@ void Progress::update(double fraction, double t) {
   fraction = std::min(1.0, std::max(0.0, fraction));
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (tty_) {
-    if (el - lastDraw_ < 0.1 && fraction < 1.0) return;
+    if (el - lastDraw_ < 0.1 && fraction < 1.0 - 1e-9) return;  // always draw the end
     lastDraw_ = el;
     const int w = 30, fill = static_cast<int>(std::lround(fraction * w));
     const double eta = fraction > 0 ? el * (1 - fraction) / fraction : 0;
