@@ -24,12 +24,7 @@ MovingSupport::MovingSupport(std::string name, SlidingBeam2D& beam, double xi, F
     if (beam.boundaryNode(b) == node_) k = b;
   if (opt.supplyRate) {
     if (k < 0) throw InputError(who + ": supplyRate needs the support at a domain boundary");
-    const double X0 = beam.initialX(k), v = *opt.supplyRate;
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "%.17g - (%.17g)*t", X0, v);
-    char vel[64];
-    std::snprintf(vel, sizeof vel, "%.17g", -v);
-    beam.setBoundaryKinematic(k, std::make_shared<ExpressionFunction>(buf, ParameterSet{}, vel, "0"), who);
+    beam.setBoundaryKinematic(k, std::make_shared<LinearFunction>(beam.initialX(k), -*opt.supplyRate), who);
   } else if (opt.axial && k > 0 && k < beam.numDomains()) {
     beam.setBoundaryFree(k, who);
     term_ = opt.transverse && opt.reactionTerm;

@@ -38,7 +38,6 @@ class MovingSupport final : public Component {
   std::string multiplierLabel(int i) const override;
   /// Multiplier of a row, or nullopt if that row is inactive.
   std::optional<double> lambda(FrameRowKind row, const Eval& e) const;
-  FrameSpec& frame() { return frame_; }
 
  private:
   SlidingBeam2D& beam_;

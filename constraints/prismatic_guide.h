@@ -44,8 +44,6 @@ class PrismaticGuide final : public Component {
   double lambdaOpening(const Eval& e) const { return e.z[trans_[openingRow_].idx[8]]; }
   double normalForce(const Eval& e) const;
   double openingTermForce(const Eval& e) const;
-  int openingBoundary() const { return k_; }
-  FrameSpec& frame() { return frame_; }
   const Options& options() const { return opt_; }
 
  private:

@@ -19,11 +19,7 @@ int Drawing::addCell(CellType type, const std::vector<int>& points) {
 }
 
 int Drawing::addCell(CellType type, std::initializer_list<int> points) {
-  for (int p : points) require(p >= 0 && p < numPoints(), "Drawing::addCell: bad point index");
-  cellType_.push_back(type);
-  conn_.insert(conn_.end(), points.begin(), points.end());
-  offsets_.push_back(static_cast<int>(conn_.size()));
-  return numCells() - 1;
+  return addCell(type, std::vector<int>(points));
 }
 
 Drawing::Array* Drawing::handle(std::map<std::string, Array>& m, const std::string& name, int components) {
@@ -39,13 +35,6 @@ void Drawing::set(Array* a, int i, std::initializer_list<double> v) {
   require(static_cast<int>(v.size()) == nc, "Drawing: wrong number of components");
   if (static_cast<int>(a->data.size()) < (i + 1) * nc) a->data.resize((i + 1) * nc, 0.0);
   std::copy(v.begin(), v.end(), a->data.begin() + static_cast<std::ptrdiff_t>(i) * nc);
-}
-
-void Drawing::setPoint(const std::string& array, int point, std::initializer_list<double> v) {
-  set(handle(pointData_, array, static_cast<int>(v.size())), point, v);
-}
-void Drawing::setCell(const std::string& array, int cell, std::initializer_list<double> v) {
-  set(handle(cellData_, array, static_cast<int>(v.size())), cell, v);
 }
 
 std::map<std::string, Drawing::Array> Drawing::padded(const std::map<std::string, Array>& m, int n) {

@@ -20,10 +20,8 @@ class Drawing {
   /// Adds a cell on existing points; returns its index.
   int addCell(CellType type, std::initializer_list<int> points);
   int addCell(CellType type, const std::vector<int>& points);
-  /// Sets a point-data value (all arrays default to 0 where not set).
-  void setPoint(const std::string& array, int point, std::initializer_list<double> v);
-  void setCell(const std::string& array, int cell, std::initializer_list<double> v);
-  /// Handles for hot loops: look an array up once, then set values by handle.
+  /// Point and cell data by handle: look an array up once, then set values (all arrays
+  /// default to 0 where not set).
   Array* pointArray(const std::string& name, int components) { return handle(pointData_, name, components); }
   Array* cellArray(const std::string& name, int components) { return handle(cellData_, name, components); }
   static void set(Array* a, int i, std::initializer_list<double> v);

@@ -7,11 +7,8 @@ namespace slidebeam {
 EnergyAccount::Snapshot EnergyAccount::snapshot(const System& sys, const State& s) const {
   Snapshot sn;
   sn.z = s.z;
-  const Eval e = s.eval();
-  sys.channelResidual(e, WorkChannel::Load, sn.rLoad);
-  sys.channelResidual(e, WorkChannel::Support, sn.rSupport);
-  sys.channelResidual(e, WorkChannel::Guide, sn.rGuide);
-  sys.residual(e, sn.rTotal);
+  sys.channelResiduals(s.eval(), sn.r);
+  sn.rTotal = sn.r[0] + sn.r[1] + sn.r[2] + sn.r[3];
   return sn;
 }
 
@@ -37,12 +34,14 @@ void EnergyAccount::update(const System& sys, const State& s) {
     }
     return w;
   };
-  work_[static_cast<int>(WorkChannel::Load)] += coordWork(prev_.rLoad, cur.rLoad);
-  work_[static_cast<int>(WorkChannel::Guide)] += coordWork(prev_.rGuide, cur.rGuide);
-  double ws = coordWork(prev_.rSupport, cur.rSupport);
+  auto channel = [](WorkChannel c) { return static_cast<int>(c); };
+  const int L = channel(WorkChannel::Load), G = channel(WorkChannel::Guide), S = channel(WorkChannel::Support);
+  work_[L] += coordWork(prev_.r[L], cur.r[L]);
+  work_[G] += coordWork(prev_.r[G], cur.r[G]);
+  double ws = coordWork(prev_.r[S], cur.r[S]);
   for (const auto& dr : d.driven())
     ws += 0.5 * (prev_.rTotal[dr.index] + cur.rTotal[dr.index]) * (cur.z[dr.index] - prev_.z[dr.index]);
-  work_[static_cast<int>(WorkChannel::Support)] += ws;
+  work_[S] += ws;
   const ElementEnergy en = sys.energy(s.eval());
   kinetic_ = en.kinetic;
   strain_ = en.strain;

@@ -9,6 +9,7 @@
 // trapezoidal time integrator makes the discrete balance of a linear model exact.
 #pragma once
 #include <Eigen/Core>
+#include <array>
 
 #include "core/component.h"
 #include "core/state.h"
@@ -30,11 +31,14 @@ class EnergyAccount {
   /// (T + W_int) − (T + W_int)(start) − all work: zero for an exact balance [J].
   double balance() const;
   bool started() const { return started_; }
+  /// The full residual at the last state started or updated with (sensors reuse it).
+  const Eigen::VectorXd& residual() const { return prev_.rTotal; }
 
  private:
   struct Snapshot {
     Eigen::VectorXd z;
-    Eigen::VectorXd rLoad, rSupport, rGuide, rTotal;
+    std::array<Eigen::VectorXd, 4> r;  ///< residual of each work channel
+    Eigen::VectorXd rTotal;            ///< their sum
   };
   Snapshot snapshot(const System& sys, const State& s) const;
   Snapshot prev_;

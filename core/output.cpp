@@ -25,9 +25,16 @@ Output::Output(const System& sys, const std::vector<std::unique_ptr<Sensor>>& se
 
 void Output::writeRow(const State& s) {
   std::vector<double> v;
+  // The energy account has just evaluated the residual at this state: reuse it.
   Eigen::VectorXd r;
-  if (needResidual_) sys_.residual(s.eval(), r);
-  SensorContext c{sys_, s, needResidual_ ? &r : nullptr, needEnergy_ ? &energy_ : nullptr};
+  const Eigen::VectorXd* res = nullptr;
+  if (needResidual_ && needEnergy_) {
+    res = &energy_.residual();
+  } else if (needResidual_) {
+    sys_.residual(s.eval(), r);
+    res = &r;
+  }
+  SensorContext c{sys_, s, res, needEnergy_ ? &energy_ : nullptr};
   for (const auto& sn : sensors_) sn->evaluate(c, v);
   csv_.row(s.t, v);
   lastRowT_ = s.t;
@@ -46,7 +53,7 @@ void Output::staticIncrement(const State& s, bool final) {
   if (!final && !opt_.allLoadSteps) return;
   if (needEnergy_) energy_.start(sys_, s);
   writeRow(s);
-  if (final || opt_.allLoadSteps) writeFrame(s);
+  writeFrame(s);
 }
 
 void Output::dynamicStart(const State& s, double tEnd) {

@@ -52,10 +52,9 @@ void System::residual(const Eval& e, Eigen::VectorXd& r) const {
   for (const auto& c : components_) c->addResidual(e, r.data());
 }
 
-void System::channelResidual(const Eval& e, WorkChannel ch, Eigen::VectorXd& r) const {
-  r.setZero(size());
-  for (const auto& c : components_)
-    if (c->workChannel() == ch) c->addResidual(e, r.data());
+void System::channelResiduals(const Eval& e, std::array<Eigen::VectorXd, 4>& r) const {
+  for (auto& v : r) v.setZero(size());
+  for (const auto& c : components_) c->addResidual(e, r[static_cast<int>(c->workChannel())].data());
 }
 
 void System::jacobian(const Eval& e, const JacobianCoefficients& c) {

@@ -3,6 +3,7 @@
 // nothing about beams; the solvers know nothing else.
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,8 +51,9 @@ class System {
 
   /// r = residual over all unified rows (driven rows hold reaction forces).
   void residual(const Eval& e, Eigen::VectorXd& r) const;
-  /// Residual of the components in one work channel only.
-  void channelResidual(const Eval& e, WorkChannel ch, Eigen::VectorXd& r) const;
+  /// Residuals of the components of each work channel (indexed by WorkChannel), in one
+  /// pass; their sum is residual().
+  void channelResiduals(const Eval& e, std::array<Eigen::VectorXd, 4>& r) const;
   /// Assembles the iteration matrix into matrix() (pattern fixed at finalize()).
   void jacobian(const Eval& e, const JacobianCoefficients& c);
   const CscMatrix& matrix() const { return assembler_.matrix(); }

@@ -75,13 +75,4 @@ TimeValue IntegratedAcceleration::eval(double t) const {
   return {pc_, vc_, a_.at(t)};
 }
 
-TimeFunctionPtr makeTimeFunction(const std::string& value, const std::string& velocity,
-                                 const std::string& acceleration, const ParameterSet& params,
-                                 double t0, double p0, double v0) {
-  require(!value.empty() || !acceleration.empty(),
-          "makeTimeFunction: need a value or an acceleration");
-  if (!value.empty()) return std::make_shared<ExpressionFunction>(value, params, velocity, acceleration);
-  return std::make_shared<IntegratedAcceleration>(acceleration, params, t0, p0, v0);
-}
-
 }  // namespace slidebeam

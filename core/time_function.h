@@ -33,6 +33,16 @@ class ConstantFunction final : public TimeFunction {
   double c_;
 };
 
+/// p(t) = p0 + v t.
+class LinearFunction final : public TimeFunction {
+ public:
+  LinearFunction(double p0, double v) : p0_(p0), v_(v) {}
+  TimeValue eval(double t) const override { return {p0_ + v_ * t, v_, 0}; }
+
+ private:
+  double p0_, v_;
+};
+
 /// p(t) given as an expression of `t`. Derivatives come from explicit `velocity` and
 /// `acceleration` expressions when given, otherwise from 5-point central differences
 /// with step 1e-3·max(1,|t|) (4th order: exact to ~1e-10 for smooth motions; at a kink
@@ -64,12 +74,5 @@ class IntegratedAcceleration final : public TimeFunction {
   double t0_, p0_, v0_;
   mutable double tc_, pc_, vc_;  // cached state at the last evaluation time
 };
-
-/// Builds the function that a scene asks for: `value` (position) with optional explicit
-/// derivatives, or `acceleration` with initial value and rate. Exactly one of `value`
-/// and `acceleration` must be non-empty (PreconditionError otherwise).
-TimeFunctionPtr makeTimeFunction(const std::string& value, const std::string& velocity,
-                                 const std::string& acceleration, const ParameterSet& params,
-                                 double t0, double p0, double v0);
 
 }  // namespace slidebeam

@@ -57,7 +57,6 @@ class SlidingBeam2D final : public Beam2D {
   /// Initial rate Ẋ_k(0) of a free boundary; without it the dynamic solver makes it
   /// consistent with the constraints.
   void setInitialBoundaryRate(int k, double rate) { Xd0_.at(k) = rate; }
-  std::optional<double> initialBoundaryRate(int k) const { return Xd0_.at(k); }
   /// Current material length of domain i [m].
   double domainLength(int i, const Eval& e) const {
     return e.z[boundaryIdx_[i + 1]] - e.z[boundaryIdx_[i]];
@@ -68,7 +67,6 @@ class SlidingBeam2D final : public Beam2D {
 
   /// Ablation of transport terms (tests only, see SlidingTerms).
   void setOmittedTerms(unsigned omit) { omit_ = omit; }
-  const SlidingElementConstants& constants(int e) const { return consts_.at(e); }
   const double* inertia() const { return irho_; }
 
   void prepare(DofMap& dofs) override;

@@ -28,18 +28,4 @@ SlidingElementConstants SlidingElementConstants::make(double xa, double xb, doub
   return E;
 }
 
-void SlidingElementConstants::matrices(double m[4], double v[4], double w[4], double r[4], double s[4],
-                                       double t[4]) const {
-  const double dn[2] = {-1.0 / h, 1.0 / h};
-  for (int j = 0; j < 2; ++j)
-    for (int k = 0; k < 2; ++k) {
-      m[2 * j + k] = h / 6.0 * (j == k ? 2.0 : 1.0);
-      v[2 * j + k] = pv[j] * dn[k];
-      w[2 * j + k] = pw[j] * dn[k];
-      r[2 * j + k] = cr * dn[j] * dn[k];
-      s[2 * j + k] = cs * dn[j] * dn[k];
-      t[2 * j + k] = ct * dn[j] * dn[k];
-    }
-}
-
 }  // namespace slidebeam

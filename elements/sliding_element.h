@@ -22,8 +22,6 @@ struct SlidingElementConstants {
 
   /// Element [xa, xb] inside domain [xi_i, xi_i1].
   static SlidingElementConstants make(double xa, double xb, double xi_i, double xi_i1);
-  /// The full 2×2 nodal matrices (row-major), for tests and documentation.
-  void matrices(double m[4], double v[4], double w[4], double r[4], double s[4], double t[4]) const;
 };
 
 /// Transport terms that tests may switch off, to show that the tests would catch

@@ -97,9 +97,9 @@ TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
         const double dX = (beam.materialCoordinate(beam.node(n).xi, probe.eval()) - beam.materialCoordinate(beam.node(n).xi, s.eval())) / 1e-6;
         for (int c = 0; c < 3; ++c) dz[beam.index(n, c)] = B[c] * dX;
       }
-      Eigen::VectorXd r;
-      sc.system->channelResidual(s.eval(), WorkChannel::Load, r);
-      EXPECT_NEAR(r.dot(dz), 0.0, 1e-9) << load << " boundary " << k;
+      std::array<Eigen::VectorXd, 4> r;
+      sc.system->channelResiduals(s.eval(), r);
+      EXPECT_NEAR(r[static_cast<int>(WorkChannel::Load)].dot(dz), 0.0, 1e-9) << load << " boundary " << k;
     }
   }
 }
