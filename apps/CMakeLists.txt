@@ -1,7 +1,11 @@
-add_library(slidebeam_cli progress.cpp register_all.cpp run.cpp)
-target_link_libraries(slidebeam_cli PUBLIC slidebeam_constraints slidebeam_solvers)
+# apps: the command-line program (run, check) and its run.json and progress bars.
+add_library(slidebeam_cli STATIC progress.cpp run.cpp)
+target_include_directories(slidebeam_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slidebeam_cli PUBLIC slidebeam_scene)
+slidebeam_target_options(slidebeam_cli)
 
 add_executable(slidebeam main.cpp)
 target_link_libraries(slidebeam PRIVATE slidebeam_cli CLI11::CLI11)
-# design.md: the build produces build/slidebeam
+slidebeam_target_options(slidebeam)
+# The build produces build/slidebeam (the interface other tools rely on).
 set_target_properties(slidebeam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <memory>
 
 #include "apps/progress.h"
-#include "apps/register_all.h"
+#include "scene/standard_tags.h"
 #include "core/errors.h"
 
 namespace fs = std::filesystem;
@@ -60,18 +62,65 @@ std::string prepareOutputDir(const RunOptions& opt, const Scene& scene) {
   return dir;
 }
 
+// The CLI's view of a run: a progress bar per analysis, and run.json "running" once the
+// output is open.
+class CliObserver final : public RunObserver {
+ public:
+  CliObserver(const RunOptions& opt, std::string dir, std::function<double()> wall)
+      : opt_(opt), dir_(std::move(dir)), wall_(std::move(wall)) {}
+  void started(const Output& out, const State& s) override {
+    csv_ = out.csvPath();
+    pvd_ = out.pvdPath();
+    setup_ = wall_();
+    writeStatus(dir_, "running", "", s.t, RunCounters{}, wall_(), opt_.scene, csv_, pvd_);
+    isStarted_ = true;
+  }
+  void analysisStarted(const Analysis& a) override { bar_ = std::make_unique<Progress>(opt_.quiet, a.name()); }
+  void progress(double f, double t) override {
+    if (bar_) bar_->update(f, t);
+  }
+  void analysisFinished(const Analysis&) override {
+    if (bar_) bar_->done();
+    bar_.reset();
+  }
+  bool isStarted() const { return isStarted_; }
+  double setupSeconds() const { return setup_; }
+  const std::string& csv() const { return csv_; }
+  const std::string& pvd() const { return pvd_; }
+
+ private:
+  const RunOptions& opt_;
+  std::string dir_, csv_, pvd_;
+  std::function<double()> wall_;
+  std::unique_ptr<Progress> bar_;
+  double setup_ = 0;
+  bool isStarted_ = false;
+};
+
+const char* statusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Interrupted: return "interrupted";
+    default: return "failed";
+  }
+}
+
 }  // namespace
 
 int checkScene(const std::string& path, const Overrides& overrides) {
   try {
     Scene s = loadScene(path, overrides, allTags());
+    const System& sys = s.model.system();
     std::printf("%s: ok (%d unknowns: %d coordinates, %d multipliers; %d driven; %zu sensors; %zu analyses)\n",
-                path.c_str(), s.system->nUnknowns(), s.system->dofs().nFree(), s.system->dofs().nMult(),
-                s.system->dofs().nDriven(), s.sensors.size(), s.analyses.size());
+                path.c_str(), sys.nUnknowns(), sys.dofs().nFree(), sys.dofs().nMult(), sys.dofs().nDriven(),
+                s.model.sensors().size(), s.model.analyses().size());
     return kOk;
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", path.c_str(), e.what());
+    return kOtherError;
   }
 }
 
@@ -82,77 +131,59 @@ int runScene(const RunOptions& opt, const std::atomic<bool>* stop) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", opt.scene.c_str(), e.what());
+    return kOtherError;
   }
   return runLoadedScene(scene, opt, stop);
 }
 
 int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>* stop) {
   const auto wall0 = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  auto wall = [wall0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   std::string dir;
-  std::unique_ptr<Output> out;
   try {
     dir = prepareOutputDir(opt, scene);
-    scene.output.dir = dir;
-    scene.output.stem = scene.stem;
-    scene.output.allLoadSteps = opt.allLoadSteps;
-    out = std::make_unique<Output>(*scene.system, scene.sensors, scene.output);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
   }
-  const double setup = wall();
-  RunControl rc;
-  rc.stop = stop;
-  State s = scene.system->makeState(scene.t0);
-  writeStatus(dir, "running", "", s.t, rc.counters, wall(), opt.scene, out->csvPath(), out->pvdPath());
-  std::string status = "completed", reason;
+  CliObserver obs(opt, dir, wall);
+  RunSettings rs;
+  rs.outDir = dir;
+  rs.stem = scene.stem;
+  rs.allLoadSteps = opt.allLoadSteps;
+  rs.stop = stop;
+  rs.observer = &obs;
+  const RunResult r = scene.model.run(rs);
   int code = kOk;
-  try {
-    for (auto& a : scene.analyses) {
-      Progress bar(opt.quiet, a->kind());
-      rc.progress = [&](double f, double t) { bar.update(f, t); };
-      const bool complete = a->run(scene, s, *out, rc);
-      bar.done();
-      if (!complete) {
-        status = "interrupted";
-        reason = "stopped by a signal";
-        code = kInterrupted;
-        break;
-      }
-    }
-  } catch (const NumericalError& e) {
-    status = "failed";
-    reason = e.what();
-    code = kNumericalError;
-    std::fprintf(stderr, "\nslidebeam: numerical failure at t = %.9g s: %s\n", e.time(), e.what());
-  } catch (const InputError& e) {
-    status = "failed";
-    reason = e.what();
-    code = kInputError;
-    std::fprintf(stderr, "\n%s\n", e.what());
-  } catch (const std::exception& e) {
-    status = "failed";
-    reason = e.what();
-    code = kOtherError;
-    std::fprintf(stderr, "\nslidebeam: error: %s\n", e.what());
+  switch (r.failure) {
+    case FailureKind::None: code = r.status == RunStatus::Interrupted ? kInterrupted : kOk; break;
+    case FailureKind::Input: code = kInputError; break;
+    case FailureKind::Numerical: code = kNumericalError; break;
+    case FailureKind::Other: code = kOtherError; break;
   }
-  try {
-    out->finish(s);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "slidebeam: writing the final frame failed: %s\n", e.what());
-    if (code == kOk) code = kOtherError;
+  if (!obs.isStarted()) {  // the output could not be opened or the initial state is invalid
+    std::fprintf(stderr, "%s\n", r.reason.c_str());
+    writeStatus(dir, "failed", r.reason, r.time, r.counters, wall(), opt.scene, "", "");
+    return code;
   }
-  writeStatus(dir, status, reason, s.t, rc.counters, wall(), opt.scene, out->csvPath(), out->pvdPath());
+  if (r.failure == FailureKind::Numerical)
+    std::fprintf(stderr, "\nslidebeam: numerical failure at t = %.9g s: %s\n", r.failureTime, r.reason.c_str());
+  else if (r.failure == FailureKind::Input)
+    std::fprintf(stderr, "\n%s\n", r.reason.c_str());
+  else if (r.failure == FailureKind::Other)
+    std::fprintf(stderr, "\nslidebeam: error: %s\n", r.reason.c_str());
+  writeStatus(dir, statusName(r.status), r.reason, r.time, r.counters, wall(), opt.scene, obs.csv(), obs.pvd());
   if (!opt.quiet) {
-    const auto& c = rc.counters;
-    std::printf("%s: %s at t = %.6g s\n", scene.name.c_str(), status.c_str(), s.t);
+    const auto& c = r.counters;
+    std::printf("%s: %s at t = %.6g s\n", scene.name.c_str(), statusName(r.status), r.time);
     std::printf("  steps %ld, load steps %ld, Newton iterations %ld, Jacobian updates %ld, step halvings %ld\n",
                 c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings);
-    std::printf("  wall time %.3f s (set-up %.3f s, solver %.3f s, output %.3f s)\n", wall(), setup, c.solverSeconds,
-                std::max(0.0, wall() - setup - c.solverSeconds));
-    std::printf("  sensors: %s (%ld rows)\n  ParaView: %s (%d frames)\n  status: %s/run.json\n", out->csvPath().c_str(),
-                out->rows(), out->pvdPath().c_str(), out->frames(), dir.c_str());
+    std::printf("  wall time %.3f s (set-up %.3f s, solver %.3f s, output %.3f s)\n", wall(), obs.setupSeconds(),
+                c.solverSeconds, std::max(0.0, wall() - obs.setupSeconds() - c.solverSeconds));
+    std::printf("  sensors: %s (%ld rows)\n  ParaView: %s (%d frames)\n  status: %s/run.json\n", obs.csv().c_str(),
+                r.rows, obs.pvd().c_str(), r.frames, dir.c_str());
   }
   return code;
 }

@@ -3,7 +3,7 @@
 #include <atomic>
 #include <string>
 
-#include "core/scene/loader.h"
+#include "scene/loader.h"
 
 namespace slidebeam {
 

@@ -61,7 +61,7 @@ void BM_SpaghettiComponentResidual(benchmark::State& st) {
   Scene sc = load("models/paper/sliding_spaghetti.xml");
   State s = sc.system->makeState();
   Component& c = *sc.system->components().at(st.range(0));
-  st.SetLabel(c.kind() + " '" + c.name() + "'");
+  st.SetLabel(c.typeName() + " '" + c.name() + "'");
   Eigen::VectorXd r = Eigen::VectorXd::Zero(sc.system->size());
   for (auto _ : st) {
     c.addResidual(s.eval(), r.data());
@@ -75,8 +75,8 @@ BENCHMARK(BM_SpaghettiComponentResidual)->DenseRange(0, 3)->Unit(benchmark::kMic
 
 #include <filesystem>
 
-#include "core/drawing.h"
-#include "core/vtk_series_writer.h"
+#include "output/drawing.h"
+#include "output/vtk_series_writer.h"
 
 namespace slidebeam::bench {
 namespace {
@@ -87,7 +87,7 @@ void BM_SpaghettiDrawFrame(benchmark::State& st) {
   State s = sc.system->makeState();
   for (auto _ : st) {
     Drawing d;
-    sc.system->draw(s.eval(), d);
+    drawSystem(*sc.system, s.eval(), d);
     benchmark::DoNotOptimize(d.numPoints());
   }
 }
@@ -95,7 +95,7 @@ void BM_SpaghettiWriteFrame(benchmark::State& st) {
   Scene sc = load("models/paper/sliding_spaghetti.xml");
   State s = sc.system->makeState();
   Drawing d;
-  sc.system->draw(s.eval(), d);
+  drawSystem(*sc.system, s.eval(), d);
   const std::string dir = std::filesystem::temp_directory_path().string();
   VtkSeriesWriter w(dir, "bench_frame");
   for (auto _ : st) w.write(0.0, d);

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "apps/register_all.h"
+#include "scene/standard_tags.h"
 #include "solvers/analysis.h"
 
 namespace slidebeam::bench {

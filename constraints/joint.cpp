@@ -48,7 +48,7 @@ struct Joint::Row {
 
 Joint::Joint(std::string name, Type type, MarkerSpec m1, MarkerSpec m2, double angleOffset, DofMap& dofs)
     : Component(std::move(name)), type_(type), m1_(std::move(m1)), m2_(std::move(m2)), a0_(angleOffset) {
-  if (m1_.kind == MarkerSpec::Kind::Ground && m2_.kind == MarkerSpec::Kind::Ground)
+  if (m1_.onGround() && m2_.onGround())
     throw InputError("joint '" + this->name() + "': both markers are on ground");
   mult0_ = dofs.addMultipliers(rows(), this);
 }
@@ -103,5 +103,14 @@ std::string Joint::rowName(int i) const {
 }
 
 std::string Joint::multiplierLabel(int i) const { return "joint '" + name() + "' " + rowName(i) + " multiplier"; }
+
+
+std::vector<std::string> Joint::reactionFields() const {
+  std::vector<std::string> f;
+  for (int i = 0; i < rows(); ++i) f.push_back("lambda_" + rowName(i));
+  return f;
+}
+
+double Joint::reaction(int id, const Eval& e, const double*) const { return lambda(id, e); }
 
 }  // namespace slidebeam

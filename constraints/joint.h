@@ -5,7 +5,7 @@
 // with p, α the markers' global positions and angles, n1 = (−sin α1, cos α1), and α0 the
 // angle offset (default 0). The markers must satisfy the joint at the start (checked).
 #pragma once
-#include "constraints/marker.h"
+#include "core/marker.h"
 #include "core/component.h"
 
 namespace slidebeam {
@@ -16,13 +16,16 @@ class Joint final : public Component {
   static constexpr int N = 11;  ///< local layout: marker 1 (5), marker 2 (5), λ
 
   Joint(std::string name, Type type, MarkerSpec m1, MarkerSpec m2, double angleOffset, DofMap& dofs);
-  std::string kind() const override { return "joint"; }
+  std::string typeName() const override { return "joint"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   void checkInitial(const Eval& e) const override;
   WorkChannel workChannel() const override { return WorkChannel::Support; }
   std::string multiplierLabel(int i) const override;
+  /// Reactions lambda_<row> for every row (the multipliers; rows as rowName()).
+  std::vector<std::string> reactionFields() const override;
+  double reaction(int id, const Eval& e, const double* residual) const override;
   /// Name of row i: "x", "y", "rotation" or "normal".
   std::string rowName(int i) const;
   int rows() const { return type_ == Type::Revolute ? 2 : type_ == Type::Rigid ? 3 : 2; }

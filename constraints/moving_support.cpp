@@ -1,9 +1,10 @@
 #include "constraints/moving_support.h"
 
 #include <cmath>
+#include <limits>
 
 #include "constraints/constraint_row.h"
-#include "core/drawing.h"
+#include "output/drawing.h"
 #include "core/errors.h"
 
 namespace slidebeam {
@@ -77,6 +78,15 @@ void MovingSupport::draw(const Eval& e, Drawing& d) const {
   const int p1 = d.addPoint(ox - s * nx + s * tx, oy - s * ny + s * ty);
   const int p2 = d.addPoint(ox - s * nx - s * tx, oy - s * ny - s * ty);
   d.addCell(Drawing::CellType::Polygon, {p0, p1, p2});
+}
+
+
+std::vector<std::string> MovingSupport::reactionFields() const {
+  return {"lambda_axial", "lambda_transverse", "lambda_rotation"};
+}
+
+double MovingSupport::reaction(int id, const Eval& e, const double*) const {
+  return lambda(static_cast<FrameRowKind>(id), e).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace slidebeam

@@ -29,13 +29,17 @@ class MovingSupport final : public Component {
   };
   /// `xi` must be a node of `beam` (InputError otherwise); at least one row active.
   MovingSupport(std::string name, SlidingBeam2D& beam, double xi, FrameSpec frame, Options opt, DofMap& dofs);
-  std::string kind() const override { return "movingSupport"; }
+  std::string typeName() const override { return "movingSupport"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   WorkChannel workChannel() const override { return WorkChannel::Support; }
   void draw(const Eval& e, Drawing& d) const override;
   std::string multiplierLabel(int i) const override;
+  /// Reactions lambda_axial, lambda_transverse, lambda_rotation [N, N m]: the multipliers
+  /// of the rows (NaN, an empty cell, for an inactive row).
+  std::vector<std::string> reactionFields() const override;
+  double reaction(int id, const Eval& e, const double* residual) const override;
   /// Multiplier of a row, or nullopt if that row is inactive.
   std::optional<double> lambda(FrameRowKind row, const Eval& e) const;
 

@@ -19,11 +19,18 @@ class PrescribedCoordinates final : public Component {
     std::string component;  ///< label for sensors ("u1")
   };
   PrescribedCoordinates(std::string name, std::vector<Item> items);
-  std::string kind() const override { return "prescribe"; }
+  std::string typeName() const override { return "prescribe"; }
   void prepare(DofMap& dofs) override;
   void bind(const DofMap& dofs, SparseAssembler&) override;
   void addResidual(const Eval&, double*) const override {}
   void addJacobian(const Eval&, const JacobianCoefficients&, SparseAssembler&) const override {}
+  /// Reactions: `reaction` gives one column per coordinate, R_j = r_j [N or N m] (the
+  /// force the support exerts on the model, named by the coordinate); `lambda` adds
+  /// λ_j = −R_j as lambda_<coordinate>. The reaction columns are always written.
+  std::vector<std::string> reactionFields() const override;
+  std::vector<ReactionColumn> reactionColumns(const std::vector<std::string>& fields) const override;
+  bool reactionsNeedResidual() const override { return true; }
+  double reaction(int id, const Eval& e, const double* residual) const override;
   const std::vector<Item>& items() const { return items_; }
   /// Unified index of item i (valid after bind).
   int index(int i) const { return idx_.at(i); }

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "constraints/constraint_row.h"
-#include "core/drawing.h"
+#include "output/drawing.h"
 #include "core/errors.h"
 
 namespace slidebeam {
@@ -95,6 +95,20 @@ void PrismaticGuide::draw(const Eval& e, Drawing& d) const {
     const int a = d.addPoint(ox + side * half * nx, oy + side * half * ny);
     const int b = d.addPoint(ox + back * len * dx + side * half * nx, oy + back * len * dy + side * half * ny);
     d.addCell(Drawing::CellType::Line, {a, b});
+  }
+}
+
+
+std::vector<std::string> PrismaticGuide::reactionFields() const {
+  return {"lambda_axial", "lambda_opening", "normal_force", "opening_term"};
+}
+
+double PrismaticGuide::reaction(int id, const Eval& e, const double*) const {
+  switch (id) {
+    case 0: return lambdaAxial(e);
+    case 1: return lambdaOpening(e);
+    case 2: return normalForce(e);
+    default: return openingTermForce(e);
   }
 }
 

@@ -29,7 +29,7 @@ class PrismaticGuide final : public Component {
   /// (InputError otherwise). `frame` gives the opening (origin) and direction (angle),
   /// the direction pointing out of the guide.
   PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain, FrameSpec frame, Options opt, DofMap& dofs);
-  std::string kind() const override { return "prismaticGuide"; }
+  std::string typeName() const override { return "prismaticGuide"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
@@ -37,6 +37,9 @@ class PrismaticGuide final : public Component {
   void draw(const Eval& e, Drawing& d) const override;
   std::string multiplierLabel(int i) const override;
 
+  /// Reaction columns lambda_axial, lambda_opening, normal_force, opening_term (below).
+  std::vector<std::string> reactionFields() const override;
+  double reaction(int id, const Eval& e, const double* residual) const override;
   /// Reactions for sensors: multiplier of the opening section [N] (axial), of the
   /// transverse row at the opening node [N], the sum of all transverse multipliers [N],
   /// and the opening term's generalized force on X_k [N] (0 when switched off).

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "core/component.h"
+#include "core/eval.h"
 
 namespace slidebeam {
 

@@ -3,48 +3,32 @@
 #pragma once
 #include <string>
 
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/coordinate_owner.h"
 #include "core/dof_map.h"
+#include "core/eval.h"
 #include "core/sparse_assembler.h"
 
 namespace slidebeam {
 
 class Drawing;
 struct State;
+class TimeFunction;
 
-/// Where and when to evaluate. The three vectors use the unified layout of DofMap
-/// (free Q, λ, driven Q); velocities and accelerations are meaningless for λ entries.
-struct Eval {
-  double t = 0;              ///< time [s]
-  const double* z = nullptr;    ///< coordinates and multipliers
-  const double* zd = nullptr;   ///< coordinate rates
-  const double* zdd = nullptr;  ///< coordinate accelerations
-  double loadFactor = 1.0;   ///< scale on applied loads (static load stepping)
-};
-
-/// Coefficients of the iteration matrix J = k ∂r/∂z + d ∂r/∂ż + m ∂r/∂z̈ that a time
-/// integrator builds from the residual's three tangents (statics: k = 1, d = m = 0).
-struct JacobianCoefficients {
-  double k = 1, d = 0, m = 0;
-};
-
-/// Which account the work of a component goes to in the energy balance.
-/// Internal components (inertia and internal forces) do no external work.
-enum class WorkChannel { Internal, Load, Support, Guide };
-
-/// Kinetic energy [J] and strain energy [J] of an element.
-struct ElementEnergy {
-  double kinetic = 0, strain = 0;
-};
-
-/// Linear momentum (px, py) [kg m/s] and angular momentum about the origin L [kg m²/s].
-struct Momentum {
-  double px = 0, py = 0, L = 0;
+/// One reaction quantity a component reports: its column name in sensors.csv and the
+/// component's own number for it (passed back to Component::reaction).
+struct ReactionColumn {
+  std::string name;
+  int id;
 };
 
 /// Residual convention (formulation.md §4): r = inertia + internal − external + C_Qᵀλ,
 /// and for a multiplier row r = C(Q, t). A component adds its share to the unified
 /// residual vector and its tangent blocks to the iteration matrix.
-class Component {
+class Component : public CoordinateOwner {
  public:
   explicit Component(std::string name) : name_(std::move(name)) {}
   virtual ~Component() = default;
@@ -52,8 +36,9 @@ class Component {
   Component& operator=(const Component&) = delete;
 
   const std::string& name() const { return name_; }
-  /// Scene tag of this kind of object, used in messages ("slidingBeam").
-  virtual std::string kind() const = 0;
+  /// Name of this type of object in messages ("slidingBeam"). The scene layer names its
+  /// tags the same way, so that a message points at what the user wrote.
+  virtual std::string typeName() const = 0;
 
   /// Called before the DofMap is numbered: last chance to drive coordinates.
   virtual void prepare(DofMap&) {}
@@ -79,9 +64,29 @@ class Component {
   /// Adds simple geometry for visualisation.
   virtual void draw(const Eval&, Drawing&) const {}
 
-  /// Describes local coordinate or multiplier number `i` for messages.
-  virtual std::string coordinateLabel(int i) const { return kind() + " '" + name_ + "' coordinate " + std::to_string(i); }
-  virtual std::string multiplierLabel(int i) const { return kind() + " '" + name_ + "' multiplier " + std::to_string(i); }
+  /// The load that gravity g [m/s²] (global) exerts on this component's mass, scaled by
+  /// `scale` (nullptr: 1) and the static load factor; nullptr for a massless component.
+  /// Each massive component answers for its own mass distribution (a beam per unit
+  /// length, a body at its centre of mass).
+  virtual std::unique_ptr<Component> weight(const std::string& name, std::array<double, 2> g,
+                                            std::shared_ptr<const TimeFunction> scale) const {
+    return nullptr;
+  }
+
+  /// Reactions for the generic reaction sensor (output/reaction_sensor.h). `fields`
+  /// lists the words a sensor may select (empty: the component reports no reactions);
+  /// reactionColumns() turns a selection into the columns written, each answered by
+  /// reaction(id, ...). `residual` is the full residual at the state (its driven rows
+  /// are reaction forces); it is computed only when reactionsNeedResidual() is true.
+  virtual std::vector<std::string> reactionFields() const { return {}; }
+  virtual std::vector<ReactionColumn> reactionColumns(const std::vector<std::string>& fields) const;
+  virtual bool reactionsNeedResidual() const { return false; }
+  /// Value of reaction column `id` [N, N m, or the unit the column states]; NaN when not
+  /// available at this state (written as an empty cell).
+  virtual double reaction(int id, const Eval& e, const double* residual) const;
+
+  std::string coordinateLabel(int i) const override { return typeName() + " '" + name_ + "' coordinate " + std::to_string(i); }
+  std::string multiplierLabel(int i) const override { return typeName() + " '" + name_ + "' multiplier " + std::to_string(i); }
 
  private:
   std::string name_;

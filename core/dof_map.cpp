@@ -1,11 +1,11 @@
 #include "core/dof_map.h"
 
-#include "core/component.h"
+#include "core/coordinate_owner.h"
 #include "core/errors.h"
 
 namespace slidebeam {
 
-CoordId DofMap::addCoordinates(int n, const Component* owner) {
+CoordId DofMap::addCoordinates(int n, const CoordinateOwner* owner) {
   require(!finalized_, "DofMap::addCoordinates after finalize()");
   const CoordId first = nCoords();
   int& local = ownedCount_[owner];
@@ -13,7 +13,7 @@ CoordId DofMap::addCoordinates(int n, const Component* owner) {
   return first;
 }
 
-MultId DofMap::addMultipliers(int n, const Component* owner) {
+MultId DofMap::addMultipliers(int n, const CoordinateOwner* owner) {
   require(!finalized_, "DofMap::addMultipliers after finalize()");
   const MultId first = nMult();
   for (int i = 0; i < n; ++i) mults_.push_back({owner, i, -1});

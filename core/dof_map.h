@@ -19,7 +19,7 @@
 
 namespace slidebeam {
 
-class Component;
+class CoordinateOwner;
 using CoordId = int;
 using MultId = int;
 
@@ -27,9 +27,9 @@ class DofMap {
  public:
   /// Adds `n` coordinates owned by `owner`; returns the id of the first (ids are
   /// consecutive). The owner's local numbering (for coordinateLabel) continues across calls.
-  CoordId addCoordinates(int n, const Component* owner);
+  CoordId addCoordinates(int n, const CoordinateOwner* owner);
   /// Adds `n` multipliers owned by `owner`; returns the id of the first.
-  MultId addMultipliers(int n, const Component* owner);
+  MultId addMultipliers(int n, const CoordinateOwner* owner);
   /// Eliminates coordinate `c`: it follows `f`. Throws InputError when `c` is already
   /// driven (two prescriptions of one coordinate). `by` names the prescribing object.
   void drive(CoordId c, TimeFunctionPtr f, const std::string& by);
@@ -69,7 +69,7 @@ class DofMap {
 
  private:
   struct Coord {
-    const Component* owner;
+    const CoordinateOwner* owner;
     int local;
     TimeFunctionPtr driver;
     std::string drivenBy;
@@ -77,7 +77,7 @@ class DofMap {
     bool rateFromConstraints = false;
   };
   struct Mult {
-    const Component* owner;
+    const CoordinateOwner* owner;
     int local;
     int index = -1;
   };
@@ -85,7 +85,7 @@ class DofMap {
   std::vector<Mult> mults_;
   std::vector<Driven> drivenList_;
   std::vector<int> owner_of_index_;
-  std::map<const Component*, int> ownedCount_;  // local numbering continues across calls  // unified index -> coord id (>=0) or -(mult id)-1
+  std::map<const CoordinateOwner*, int> ownedCount_;  // local numbering continues across calls  // unified index -> coord id (>=0) or -(mult id)-1
   int nFree_ = 0, nDriven_ = 0;
   bool finalized_ = false;
 };

@@ -1,28 +1,88 @@
-// Error types of slidebeam. Each carries what the user needs to find the problem;
-// the command-line program maps them to exit codes (see apps/main.cpp).
+// Error types of slidebeam: one hierarchy, thrown through the whole chain (scene,
+// model, solvers) and caught once, where a run ends (Model::run, the CLI), which maps
+// them to a run status and an exit code (apps/run.h).
+//
+//   Error                      base of everything slidebeam throws on purpose
+//   ├─ InputError              bad input: exit 2; may carry its location
+//   └─ NumericalError          the solution failed at a time t: exit 3
+//       ├─ ConvergenceError    Newton did not converge (with its iteration record)
+//       └─ SingularMatrixError a factorization hit a zero pivot (with the unknown)
+//   PreconditionError          a programming error of a C++ caller (std::logic_error)
 #pragma once
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace slidebeam {
 
-/// Bad input: a scene, a parameter or an argument that cannot be used. Exit code 2.
-/// The message is already formatted as `file:line: <tag> '<name>': <what is wrong>`
-/// whenever a location is known.
-class InputError : public std::runtime_error {
+class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-/// Failure of the numerical solution (Newton, singular matrix, NaN, collapsed domain).
-/// Exit code 3. `time` is the simulation time [s] at which it happened.
-class NumericalError : public std::runtime_error {
+/// Bad input: a scene, a parameter or an argument that cannot be used. Exit code 2.
+/// The message is formatted as `file:line: <tag> '<name>': <what is wrong>` whenever a
+/// location is known; located() says whether it is (the scene layer then adds none).
+class InputError : public Error {
  public:
-  NumericalError(const std::string& what, double time) : std::runtime_error(what), time_(time) {}
+  explicit InputError(const std::string& what) : Error(what) {}
+  /// An error whose message already starts with its file and line.
+  static InputError atLocation(const std::string& what) {
+    InputError e(what);
+    e.located_ = true;
+    return e;
+  }
+  bool located() const { return located_; }
+
+ private:
+  bool located_ = false;
+};
+
+/// Failure of the numerical solution (Newton, singular matrix, NaN, collapsed domain).
+/// Exit code 3. `time` is the simulation time [s] at which it happened (NaN: not known
+/// where it was thrown; withTime() adds it on the way up).
+class NumericalError : public Error {
+ public:
+  explicit NumericalError(const std::string& what, double time = std::numeric_limits<double>::quiet_NaN())
+      : Error(what), time_(time) {}
   double time() const { return time_; }
 
  private:
   double time_;
+};
+
+/// What Newton's method did before it gave up: iterations used, the last increment
+/// (weighted norm), the max-norm of the last residual and the unified index of its
+/// largest entry (-1 if none).
+struct NewtonRecord {
+  int iterations = 0;
+  double increment = 0, residual = 0;
+  int worstIndex = -1;
+};
+
+/// Newton did not converge. The message says why ("Newton diverges ..."); record()
+/// says how far it got. Load stepping and step halving catch this type to retry.
+class ConvergenceError : public NumericalError {
+ public:
+  ConvergenceError(const std::string& why, NewtonRecord rec, double time = std::numeric_limits<double>::quiet_NaN())
+      : NumericalError(why, time), why_(why), rec_(rec) {}
+  const std::string& why() const { return why_; }
+  const NewtonRecord& record() const { return rec_; }
+
+ private:
+  std::string why_;
+  NewtonRecord rec_;
+};
+
+/// A factorization found a (numerically) singular matrix. `column` is the unknown whose
+/// pivot vanished, or -1 if not known.
+class SingularMatrixError : public NumericalError {
+ public:
+  SingularMatrixError(const std::string& what, int column) : NumericalError(what), column_(column) {}
+  int column() const { return column_; }
+
+ private:
+  int column_;
 };
 
 /// Violated precondition of a C++ API call (a programming error of the caller).

@@ -111,10 +111,12 @@ double Expression::at(double v) const {
   try {
     r = parser_->Eval();
   } catch (mu::ParserError& e) {
-    throw InputError("expression '" + text_ + "': " + e.GetMsg());
+    throw NumericalError("expression '" + text_ + "': " + e.GetMsg());
   }
+  // A value of the variable where the function is not defined: the expression itself
+  // was checked when it was read, so this is a failure of the run at that value.
   if (!std::isfinite(r))
-    throw InputError("expression '" + text_ + "' is not finite at " + std::to_string(v));
+    throw NumericalError("expression '" + text_ + "' is not finite at " + std::to_string(v));
   return r;
 }
 

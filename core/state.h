@@ -3,7 +3,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "core/component.h"
+#include "core/eval.h"
 
 namespace slidebeam {
 

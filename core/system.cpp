@@ -1,6 +1,5 @@
 #include "core/system.h"
 
-#include "core/drawing.h"
 #include "core/errors.h"
 
 namespace slidebeam {
@@ -9,7 +8,7 @@ void System::addComponent(std::unique_ptr<Component> c) {
   require(!finalized(), "System::add after finalize()");
   require(c != nullptr, "System::add: null component");
   if (find(c->name()))
-    throw InputError(c->kind() + " '" + c->name() + "': the name is already used by another object");
+    throw InputError(c->typeName() + " '" + c->name() + "': the name is already used by another object");
   components_.push_back(std::move(c));
 }
 
@@ -89,16 +88,6 @@ Momentum System::momentum(const Eval& e) const {
     m.L += x.L;
   }
   return m;
-}
-
-void System::draw(const Eval& e, Drawing& d) const {
-  for (std::size_t k = 0; k < components_.size(); ++k) {
-    const int firstCell = d.numCells(), firstPoint = d.numPoints();
-    components_[k]->draw(e, d);
-    Drawing::Array *oc = d.cellArray("object", 1), *op = d.pointArray("object", 1);
-    for (int c = firstCell; c < d.numCells(); ++c) Drawing::set(oc, c, {static_cast<double>(k)});
-    for (int p = firstPoint; p < d.numPoints(); ++p) Drawing::set(op, p, {static_cast<double>(k)});
-  }
 }
 
 }  // namespace slidebeam

@@ -63,8 +63,6 @@ class System {
   ElementEnergy energy(const Eval& e) const;
   /// Total linear and angular momentum.
   Momentum momentum(const Eval& e) const;
-  /// Draws every component; point and cell data "object" hold the component's number.
-  void draw(const Eval& e, Drawing& d) const;
 
  private:
   void addComponent(std::unique_ptr<Component> c);

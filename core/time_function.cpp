@@ -38,7 +38,7 @@ namespace {
 double simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm,
                double fb, double whole, double tol, int depth, long& budget) {
   if ((budget -= 2) < 0)
-    throw InputError("the acceleration varies too fast to be integrated (more than 200000 evaluations in one step)");
+    throw NumericalError("the acceleration varies too fast to be integrated (more than 200000 evaluations in one step)");
   const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
   const double flm = f(lm), frm = f(rm);
   const double left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);

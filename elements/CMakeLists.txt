@@ -1,8 +1,10 @@
-add_library(slidebeam_elements
-  beam2d.cpp beam_ge2d.cpp beam_point.cpp beam_section.cpp beam_sensor.cpp body_sensor.cpp point_mass2d.cpp rigid_body2d.cpp
-  scene_helpers.cpp scene_tags.cpp sliding_beam2d.cpp sliding_element.cpp
-  loads/body_load.cpp loads/distributed_load.cpp loads/point_load.cpp)
-target_link_libraries(slidebeam_elements PUBLIC slidebeam_core)
+# elements: beams, bodies, loads and force elements (no XML).
+slidebeam_layer(elements
+  SOURCES beam2d.cpp beam_ge2d.cpp beam_point.cpp beam_section.cpp beam_sensor.cpp body_sensor.cpp
+          point_mass2d.cpp rigid_body2d.cpp sliding_beam2d.cpp sliding_element.cpp
+          forces/spring_damper.cpp
+          loads/body_load.cpp loads/distributed_load.cpp loads/point_load.cpp
+  PUBLIC slidebeam_output)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(slidebeam_elements PUBLIC OpenMP::OpenMP_CXX)
 endif()

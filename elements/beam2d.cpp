@@ -1,10 +1,12 @@
 #include "elements/beam2d.h"
 
+#include "elements/loads/distributed_load.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "core/drawing.h"
+#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
 #include "elements/beam_kernels.h"
@@ -91,8 +93,12 @@ void Beam2D::initialize(State& s) const {
       if (f.domain >= 0 && el.domain != f.domain) continue;
       for (int n : {el.a, el.b}) {
         const int i = index(n, f.comp);
-        if (f.value) s.z[i] = f.value->at(nodes_[n].xi);
-        if (f.rate) s.zd[i] = f.rate->at(nodes_[n].xi);
+        try {
+          if (f.value) s.z[i] = f.value->at(nodes_[n].xi);
+          if (f.rate) s.zd[i] = f.rate->at(nodes_[n].xi);
+        } catch (const NumericalError& e) {  // the initial field is input: say whose it is
+          throw InputError(typeName() + " '" + name() + "': initial field: " + e.what());
+        }
       }
     }
   }
@@ -129,7 +135,7 @@ std::string Beam2D::coordinateLabel(int i) const {
   static const char* names[3] = {"u1", "u2", "theta"};
   const int n = i / 3;
   std::ostringstream os;
-  os << kind() << " '" << name() << "' node " << n;
+  os << typeName() << " '" << name() << "' node " << n;
   if (n < numNodes()) os << " (xi=" << nodes_[n].xi << ")";
   os << " " << names[i % 3];
   return os.str();
@@ -172,6 +178,13 @@ void Beam2D::draw(const Eval& e, Drawing& d) const {
     Drawing::set(dom, c, {static_cast<double>(elements_[el].domain)});
     drawCellData(el, c, d);
   }
+}
+
+std::unique_ptr<Component> Beam2D::weight(const std::string& name, std::array<double, 2> g,
+                                          std::shared_ptr<const TimeFunction> scale) const {
+  const double m = section_.rhoA;
+  return std::make_unique<DistributedLoad>(name, *this, 0, numElements() - 1, std::array<double, 3>{m * g[0], m * g[1], 0.0},
+                                           scale);
 }
 
 }  // namespace slidebeam

@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "core/component.h"
+#include "core/marker.h"
 #include "core/expression.h"
 #include "elements/beam_section.h"
 
 namespace slidebeam {
 
-class Beam2D : public Component {
+class Beam2D : public Component, public Attachable {
  public:
   struct Node {
     double xi;      ///< parameter coordinate [m]
@@ -79,6 +80,9 @@ class Beam2D : public Component {
   /// Linear and angular momentum of the material, ∫ ρA ṙ dX and ∫ (r × ρA ṙ + ρI θ̇) dX,
   /// by 2-point Gauss (exact for linear elements).
   Momentum momentum(const Eval& e) const override;
+  /// Gravity as a distributed load ρA g per unit reference length on every element.
+  std::unique_ptr<Component> weight(const std::string& name, std::array<double, 2> g,
+                                    std::shared_ptr<const TimeFunction> scale) const override;
   std::string coordinateLabel(int i) const override;
   void draw(const Eval& e, Drawing& d) const override;
 

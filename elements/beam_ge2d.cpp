@@ -125,4 +125,18 @@ std::array<double, 2> BeamGE2D::position(double xi, double u1, double u2, const 
   return {A[0] + s * (B[0] - A[0]) + u1, A[1] + s * (B[1] - A[1]) + u2};
 }
 
+Attachment BeamGE2D::attachmentAt(double xi) const {
+  const int n = nodeAt(xi);
+  if (n < 0) throw InputError(typeName() + " '" + name() + "': xi = " + std::to_string(xi) + " is not a node");
+  Attachment a;
+  for (int c = 0; c < 3; ++c) a.coords[c] = coord(n, c);
+  a.c[0] = ref_[n][0];
+  a.c[1] = ref_[n][1];
+  a.G[0][0] = a.G[1][1] = 1.0;
+  a.a0 = beta_[n < numElements() ? n : n - 1];
+  a.g[2] = 1.0;
+  a.label = typeName() + " '" + name() + "' node " + std::to_string(n);
+  return a;
+}
+
 }  // namespace slidebeam

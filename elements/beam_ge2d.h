@@ -21,7 +21,7 @@ class BeamGE2D final : public Beam2D {
   static std::vector<std::array<double, 2>> mesh(std::array<double, 2> start, std::array<double, 2> end,
                                                  int n, double sweep);
 
-  std::string kind() const override { return "beam"; }
+  std::string typeName() const override { return "beam"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
@@ -32,6 +32,8 @@ class BeamGE2D final : public Beam2D {
   std::array<double, 2> position(double xi, double u1, double u2, const Eval&) const override;
   double elementAngle(int e) const override { return beta_[e]; }
   std::array<double, 2> referencePosition(int node) const { return ref_[node]; }
+  /// Node at xi: p = reference + (u1, u2), α = β_e + θ (the angle of an adjacent element).
+  Attachment attachmentAt(double xi) const override;
 
  private:
   std::vector<std::array<double, 2>> ref_;

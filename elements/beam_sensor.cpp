@@ -64,9 +64,9 @@ void BeamSensor::evaluate(const SensorContext& c, std::vector<double>& out) cons
   Beam2D::Field f = beam_.field(xi, e);
   if (frame_) {  // position relative to the body, in its axes
     const double bx = e.z[frame_->index(0)], by = e.z[frame_->index(1)], ph = e.z[frame_->index(2)];
-    const double dx = f.x - bx, dy = f.y - by, c = std::cos(ph), s = std::sin(ph);
-    f.x = c * dx + s * dy;
-    f.y = -s * dx + c * dy;
+    const double dx = f.x - bx, dy = f.y - by, cp = std::cos(ph), sp = std::sin(ph);
+    f.x = cp * dx + sp * dy;
+    f.y = -sp * dx + cp * dy;
   }
   double X = f.X;
   if (where_ == Where::Boundary)

@@ -2,7 +2,7 @@
 // boundary, at the material point currently at an axial position (a spatially fixed
 // section), or of a given material point; and domain lengths.
 #pragma once
-#include "core/sensor.h"
+#include "output/sensor.h"
 #include "elements/beam2d.h"
 
 namespace slidebeam {

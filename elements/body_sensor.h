@@ -1,6 +1,6 @@
 // Sensors of rigid bodies (pose and rates) and of the whole model's momentum.
 #pragma once
-#include "core/sensor.h"
+#include "output/sensor.h"
 #include "elements/rigid_body2d.h"
 
 namespace slidebeam {

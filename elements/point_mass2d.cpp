@@ -1,8 +1,10 @@
 #include "elements/point_mass2d.h"
 
+#include "elements/loads/point_load.h"
+
 #include <cmath>
 
-#include "core/drawing.h"
+#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
 
@@ -50,6 +52,12 @@ void PointMass2D::draw(const Eval& e, Drawing& d) const {
 
 std::string PointMass2D::coordinateLabel(int i) const {
   return "pointMass '" + name() + "' " + (i == 0 ? "x" : "y");
+}
+
+std::unique_ptr<Component> PointMass2D::weight(const std::string& name, std::array<double, 2> g,
+                                               std::shared_ptr<const TimeFunction> scale) const {
+  return std::make_unique<NodalLoad>(name, std::vector<CoordId>{coord(0), coord(1)},
+                                     std::vector<double>{m_ * g[0], m_ * g[1]}, scale);
 }
 
 }  // namespace slidebeam

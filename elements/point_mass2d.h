@@ -10,7 +10,7 @@ class PointMass2D final : public Component {
  public:
   /// Throws InputError unless m > 0.
   PointMass2D(std::string name, double mass, double x0, double y0, DofMap& dofs);
-  std::string kind() const override { return "pointMass"; }
+  std::string typeName() const override { return "pointMass"; }
   CoordId coord(int c) const { return c0_ + c; }
   double mass() const { return m_; }
   std::array<double, 2> initialPosition() const { return {x0_, y0_}; }
@@ -20,6 +20,9 @@ class PointMass2D final : public Component {
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   ElementEnergy energy(const Eval& e) const override;
   Momentum momentum(const Eval& e) const override;
+  /// Gravity m g on the particle.
+  std::unique_ptr<Component> weight(const std::string& name, std::array<double, 2> g,
+                                    std::shared_ptr<const TimeFunction> scale) const override;
   void draw(const Eval& e, Drawing& d) const override;
   std::string coordinateLabel(int i) const override;
 

@@ -1,8 +1,10 @@
 #include "elements/rigid_body2d.h"
 
+#include "elements/loads/point_load.h"
+
 #include <cmath>
 
-#include "core/drawing.h"
+#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
 
@@ -72,6 +74,21 @@ void RigidBody2D::draw(const Eval& e, Drawing& d) const {
 std::string RigidBody2D::coordinateLabel(int i) const {
   static const char* n[3] = {"x", "y", "phi"};
   return "rigidBody '" + name() + "' " + n[i % 3];
+}
+
+Attachment RigidBody2D::attachmentAt(double) const {
+  Attachment a;
+  for (int c = 0; c < 3; ++c) a.coords[c] = coord(c);
+  a.G[0][0] = a.G[1][1] = 1.0;
+  a.g[2] = 1.0;
+  a.label = typeName() + " '" + name() + "'";
+  return a;
+}
+
+std::unique_ptr<Component> RigidBody2D::weight(const std::string& name, std::array<double, 2> g,
+                                               std::shared_ptr<const TimeFunction> scale) const {
+  return std::make_unique<NodalLoad>(name, std::vector<CoordId>{coord(0), coord(1)},
+                                     std::vector<double>{m_ * g[0], m_ * g[1]}, scale);
 }
 
 }  // namespace slidebeam

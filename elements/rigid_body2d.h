@@ -6,10 +6,11 @@
 #include <vector>
 
 #include "core/component.h"
+#include "core/marker.h"
 
 namespace slidebeam {
 
-class RigidBody2D final : public Component {
+class RigidBody2D final : public Component, public Attachable {
  public:
   struct Shape {
     enum class Kind { Box, Circle, Polygon } kind = Kind::Box;
@@ -18,7 +19,7 @@ class RigidBody2D final : public Component {
   };
   /// Throws InputError unless m > 0 and J > 0.
   RigidBody2D(std::string name, double mass, double inertia, std::array<double, 3> q0, Shape shape, DofMap& dofs);
-  std::string kind() const override { return "rigidBody"; }
+  std::string typeName() const override { return "rigidBody"; }
   CoordId coord(int c) const { return c0_ + c; }  ///< 0 x, 1 y, 2 φ
   int index(int c) const { return idx_[c]; }
   double mass() const { return m_; }
@@ -33,6 +34,11 @@ class RigidBody2D final : public Component {
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   ElementEnergy energy(const Eval& e) const override;
   Momentum momentum(const Eval& e) const override;
+  /// The centre of mass: p = (x, y), α = φ (xi is ignored).
+  Attachment attachmentAt(double xi) const override;
+  /// Gravity m g at the centre of mass.
+  std::unique_ptr<Component> weight(const std::string& name, std::array<double, 2> g,
+                                    std::shared_ptr<const TimeFunction> scale) const override;
   void draw(const Eval& e, Drawing& d) const override;
   std::string coordinateLabel(int i) const override;
 

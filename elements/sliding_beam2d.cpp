@@ -5,7 +5,7 @@
 
 #include "core/autodiff.h"
 #include "core/parallel.h"
-#include "core/drawing.h"
+#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
 
@@ -224,6 +224,40 @@ std::array<double, 2> SlidingBeam2D::toBeamFrame(double fx, double fy) const {
 
 std::array<double, 2> SlidingBeam2D::toGlobal(double u1, double u2) const {
   return {cb_ * u1 - sb_ * u2, sb_ * u1 + cb_ * u2};
+}
+
+Attachment SlidingBeam2D::attachmentAt(double xi) const {
+  const int n = nodeAt(xi);
+  if (n < 0) throw InputError(typeName() + " '" + name() + "': xi = " + std::to_string(xi) + " is not a node");
+  const int d = n == 0 ? 0 : element(n - 1).domain;
+  const Domain& D = domains_[d];
+  const double w = (node(n).xi - D.xi0) / (D.xi1 - D.xi0);
+  Attachment a;
+  for (int c = 0; c < 3; ++c) a.coords[c] = coord(n, c);
+  a.coords[3] = boundaryCoord(d + 1);
+  a.coords[4] = boundaryCoord(d);
+  a.c[0] = ox_;
+  a.c[1] = oy_;
+  // ∂p/∂(u1, u2, θ, X_{i+1}, X_i) = R(β) [e1, e2, 0, w e1, (1 − w) e1]   (T-41)
+  a.G[0][0] = cb_;
+  a.G[0][1] = -sb_;
+  a.G[1][0] = sb_;
+  a.G[1][1] = cb_;
+  a.G[0][3] = cb_ * w;
+  a.G[1][3] = sb_ * w;
+  a.G[0][4] = cb_ * (1.0 - w);
+  a.G[1][4] = sb_ * (1.0 - w);
+  a.a0 = std::atan2(sb_, cb_);
+  a.g[2] = 1.0;
+  // Forces at a node whose material point is an unknown would need the concentrated-
+  // load term (docs/theory.md §T-5.3); joints and springs attach to material points only
+  // (a fixed or kinematic boundary, or a node of a domain whose boundaries are).
+  a.mustBeDriven[3] = w != 0.0;
+  a.mustBeDriven[4] = w != 1.0;
+  a.requirement = "a marker at a sliding-beam node whose material point is an unknown "
+                  "(a free domain boundary) is not supported; use a MovingSupport there";
+  a.label = typeName() + " '" + name() + "' node " + std::to_string(n);
+  return a;
 }
 
 }  // namespace slidebeam

@@ -35,7 +35,7 @@ class SlidingBeam2D final : public Beam2D {
   SlidingBeam2D(std::string name, const BeamSection& section, const std::vector<DomainSpec>& domains,
                 std::optional<double> endX0, double originX, double originY, double angle, DofMap& dofs);
 
-  std::string kind() const override { return "slidingBeam"; }
+  std::string typeName() const override { return "slidingBeam"; }
 
   int numDomains() const { return static_cast<int>(domains_.size()); }
   const Domain& domain(int i) const { return domains_.at(i); }
@@ -89,6 +89,9 @@ class SlidingBeam2D final : public Beam2D {
   const std::array<int, 8>& elementIndices(int e) const { return elemIdx_[e]; }
   /// Origin P0 [m] of the beam frame (global).
   std::array<double, 2> origin() const { return {ox_, oy_}; }
+  /// Node at xi: p = P0 + R(β)((X(ξ) + u1) e1 + u2 e2), α = β + θ, with
+  /// X(ξ) = X_i + w (X_{i+1} − X_i); the boundaries must be driven (a material point).
+  Attachment attachmentAt(double xi) const override;
   /// Name of boundary k, "<domain>.start" or "<last domain>.end".
   std::string boundaryName(int k) const;
 

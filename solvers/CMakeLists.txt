@@ -1,3 +1,7 @@
-add_library(slidebeam_solvers
-  analysis.cpp initial_conditions.cpp newton.cpp sparse_direct_solvers.cpp static_solver.cpp time_integrator.cpp)
-target_link_libraries(slidebeam_solvers PUBLIC slidebeam_core PRIVATE SuiteSparse::solvers)
+# solvers: linear solvers, Newton, statics, time integration, analyses (no scene, no
+# element types: they see a System).
+slidebeam_layer(solvers
+  SOURCES analysis.cpp initial_conditions.cpp newton.cpp sparse_direct_solvers.cpp static_solver.cpp
+          time_integrator.cpp
+  PUBLIC slidebeam_output
+  PRIVATE SuiteSparse::solvers)

@@ -1,27 +1,64 @@
-// The analyses a scene can run: statics and dynamics (core/scene/scene.h: Analysis).
+// Analyses: what a model runs, in order (statics, dynamics, ...). An analysis advances
+// a state of a System and reports accepted states to an Output; it knows neither the
+// scene format nor the model's component types.
 #pragma once
-#include "core/scene/loader.h"
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "core/system.h"
+#include "output/output.h"
 #include "solvers/static_solver.h"
 #include "solvers/time_integrator.h"
 
 namespace slidebeam {
 
+/// Counters a run reports in its summary and in run.json. They are recorded the same
+/// way whether an analysis completes or fails.
+struct RunCounters {
+  long steps = 0, newtonIterations = 0, jacobianUpdates = 0, loadSteps = 0, halvings = 0;
+  double solverSeconds = 0;  ///< [s] wall time in the solvers, output excluded
+};
+
+/// What a running analysis reads and reports: the stop flag (set by a signal handler),
+/// a progress callback (fraction of the analysis in [0, 1], time [s]) and the counters.
+struct RunControl {
+  const std::atomic<bool>* stop = nullptr;
+  std::function<void(double fraction, double t)> progress;
+  RunCounters counters;
+};
+
+class Analysis {
+ public:
+  virtual ~Analysis() = default;
+  /// "static", "dynamic", ... (progress bars, messages).
+  virtual std::string name() const = 0;
+  /// Runs from state s. Returns false when stopped by the user (RunControl::stop).
+  /// Throws NumericalError on failure; the counters are recorded in rc either way.
+  virtual bool run(System& sys, State& s, Output& out, RunControl& rc) = 0;
+  /// Time at which this analysis ends when it starts at tStart [s].
+  virtual double endTime(double tStart) const = 0;
+};
+
+/// Static equilibrium with load increments (StaticSolver).
 class StaticAnalysis final : public Analysis {
  public:
-  explicit StaticAnalysis(StaticOptions opt) : opt_(opt) {}
-  std::string kind() const override { return "static"; }
-  bool run(Scene& scene, State& s, Output& out, RunControl& rc) override;
+  explicit StaticAnalysis(StaticOptions opt = {}) : opt_(opt) {}
+  std::string name() const override { return "static"; }
+  bool run(System& sys, State& s, Output& out, RunControl& rc) override;
   double endTime(double tStart) const override { return tStart; }
+  const StaticOptions& options() const { return opt_; }
 
  private:
   StaticOptions opt_;
 };
 
+/// Time integration to tEnd [s] (TimeIntegrator).
 class DynamicAnalysis final : public Analysis {
  public:
   DynamicAnalysis(IntegratorOptions opt, double tEnd) : opt_(opt), tEnd_(tEnd) {}
-  std::string kind() const override { return "dynamic"; }
-  bool run(Scene& scene, State& s, Output& out, RunControl& rc) override;
+  std::string name() const override { return "dynamic"; }
+  bool run(System& sys, State& s, Output& out, RunControl& rc) override;
   double endTime(double) const override { return tEnd_; }
   const IntegratorOptions& options() const { return opt_; }
 
@@ -29,7 +66,5 @@ class DynamicAnalysis final : public Analysis {
   IntegratorOptions opt_;
   double tEnd_;
 };
-
-void registerSolverTags(TagRegistry& r);
 
 }  // namespace slidebeam

@@ -79,7 +79,7 @@ void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind) {
   try {
     lin->analyze(A);
     lin->factorize(A);
-  } catch (const SingularMatrix& e) {
+  } catch (const SingularMatrixError& e) {
     std::ostringstream os;
     os << "consistent initial accelerations: the mass/constraint matrix is singular";
     if (e.column() >= 0) os << " at " << d.label(e.column());

@@ -6,27 +6,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/errors.h"
 #include "core/sparse_assembler.h"
 
 namespace slidebeam {
 
-/// Thrown by factorize() for a (numerically) singular matrix. `column` is the
-/// unknown whose pivot vanished, or -1 if unknown.
-class SingularMatrix : public std::runtime_error {
- public:
-  SingularMatrix(const std::string& what, int column) : std::runtime_error(what), column_(column) {}
-  int column() const { return column_; }
-
- private:
-  int column_;
-};
 
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   /// Symbolic analysis of the pattern of A; call once per pattern.
   virtual void analyze(const CscMatrix& A) = 0;
-  /// Numeric factorization of A (same pattern). Throws SingularMatrix.
+  /// Numeric factorization of A (same pattern). Throws SingularMatrixError.
   virtual void factorize(const CscMatrix& A) = 0;
   /// Solves A x = b in place (b overwritten by x).
   virtual void solve(double* b) = 0;

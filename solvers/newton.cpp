@@ -29,9 +29,10 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
   refreshNext_ = false;
 }
 
-bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure& fail) {
+void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
-  fail = {};
+  NewtonRecord fail;
+  std::string reason;
   if (!opt_.modified || !haveMatrix_ || refreshNext_) refresh(p, x);
   else fresh_ = false;
   x0_ = x;
@@ -71,8 +72,9 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
         fail.worstIndex = -1;
         for (int i = 0; i < r_.size(); ++i)
           if (!std::isfinite(r_[i])) { fail.worstIndex = i; break; }
-        fail.reason = fail.worstIndex >= 0 ? "the residual is not finite (NaN or Inf)" : "the Newton increment is not finite";
-        return false;
+        throw ConvergenceError(fail.worstIndex >= 0 ? "the residual is not finite (NaN or Inf)"
+                                                    : "the Newton increment is not finite",
+                               fail);
       }
       fail.increment = n;
       if (prev > 0) {  // prev = 0: first increment with this matrix
@@ -80,7 +82,7 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
         // A stale matrix that stops contracting is refreshed. With a fresh matrix Newton
         // may be non-monotone far from the solution: only late growth counts as divergence.
         if (theta >= 1.0 && (!fresh_ || it > 8)) {
-          fail.reason = "Newton diverges (contraction rate " + std::to_string(theta) + ")";
+          reason = "Newton diverges (contraction rate " + std::to_string(theta) + ")";
           fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
           restart = true;
           continue;
@@ -102,18 +104,18 @@ bool NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure&
       // increment itself is far below it (round-off level).
       if (eta * n <= 1.0 || n <= 1e-3) {
         eta_ = eta;
-        return true;
+        return;
       }
       prev = n;
     }
     if (!restart) {
-      fail.reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
+      reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";
       fail.residual = r_.cwiseAbs().maxCoeff(&fail.worstIndex);
     }
-    if (debug) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, fail.reason.c_str());
+    if (debug) std::fprintf(stderr, "newton attempt %d failed: %s\n", attempt, reason.c_str());
   }
   refreshNext_ = true;
-  return false;
+  throw ConvergenceError(reason, fail);
 }
 
 }  // namespace slidebeam

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "core/errors.h"
 #include "core/sparse_assembler.h"
 #include "solvers/linear_solver.h"
 
@@ -46,21 +47,15 @@ struct NewtonStats {
   long iterations = 0, jacobians = 0, residuals = 0;
 };
 
-/// Why a Newton solve failed: iterations used, last increment norm (weighted), max-norm
-/// of the last residual and the index of its largest entry.
-struct NewtonFailure {
-  std::string reason;
-  int iterations = 0;
-  double increment = 0, residual = 0;
-  int worstIndex = -1;
-};
 
 class NewtonSolver {
  public:
   NewtonSolver(NewtonOptions opt, LinearSolverKind kind);
-  /// Solves r(x) = 0 from the initial guess x. Returns false (and fills `fail`) when it
-  /// does not converge; x then holds the last iterate. Throws SingularMatrix.
-  bool solve(NonlinearProblem& p, Eigen::VectorXd& x, NewtonFailure& fail);
+  /// Solves r(x) = 0 from the initial guess x. Throws ConvergenceError when it does not
+  /// converge (x then holds the last iterate; the error's record() says how far it got)
+  /// and SingularMatrixError from the factorization. The caller adds the time and the
+  /// name of the worst unknown (it knows the model).
+  void solve(NonlinearProblem& p, Eigen::VectorXd& x);
   /// Forces a new iteration matrix at the next solve (after a step-size change).
   void invalidate() { fresh_ = false; haveMatrix_ = false; }
   const NewtonStats& stats() const { return stats_; }

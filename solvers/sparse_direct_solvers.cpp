@@ -25,7 +25,7 @@ class KluSolver final : public LinearSolver {
     release();
     n_ = A.n;
     sym_ = klu_analyze(A.n, const_cast<int*>(A.colPtr.data()), const_cast<int*>(A.rowIdx.data()), &common_);
-    if (!sym_) throw SingularMatrix("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")", -1);
+    if (!sym_) throw SingularMatrixError("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")", -1);
   }
 
   void factorize(const CscMatrix& A) override {
@@ -46,7 +46,7 @@ class KluSolver final : public LinearSolver {
     if (!num_ || common_.status != KLU_OK) {
       const int col = common_.singular_col >= 0 && common_.singular_col < n_ ? common_.singular_col : -1;
       if (num_) klu_free_numeric(&num_, &common_);
-      throw SingularMatrix("the iteration matrix is singular", col);
+      throw SingularMatrixError("the iteration matrix is singular", col);
     }
   }
 
@@ -80,7 +80,7 @@ class UmfpackSolver final : public LinearSolver {
     release();
     const int st = umfpack_di_symbolic(A.n, A.n, A.colPtr.data(), A.rowIdx.data(), A.values.data(), &sym_,
                                        control_, info_);
-    if (st != UMFPACK_OK) throw SingularMatrix("UMFPACK symbolic analysis failed (status " + std::to_string(st) + ")", -1);
+    if (st != UMFPACK_OK) throw SingularMatrixError("UMFPACK symbolic analysis failed (status " + std::to_string(st) + ")", -1);
   }
 
   void factorize(const CscMatrix& A) override {
@@ -89,7 +89,7 @@ class UmfpackSolver final : public LinearSolver {
     if (num_) umfpack_di_free_numeric(&num_);
     ++count_;
     const int st = umfpack_di_numeric(A.colPtr.data(), A.rowIdx.data(), A.values.data(), sym_, &num_, control_, info_);
-    if (st != UMFPACK_OK) throw SingularMatrix("the iteration matrix is singular (UMFPACK status " + std::to_string(st) + ")", -1);
+    if (st != UMFPACK_OK) throw SingularMatrixError("the iteration matrix is singular (UMFPACK status " + std::to_string(st) + ")", -1);
   }
 
   FactorSize factorSize() const override {

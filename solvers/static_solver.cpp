@@ -52,18 +52,20 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
     const Eigen::VectorXd saved = s.z;
     Problem p(sys_, s, target);
     Eigen::VectorXd x = s.z.head(sys_.nUnknowns());
-    NewtonFailure fail;
-    bool ok;
+    std::string why;  // empty: converged
+    NewtonRecord rec;
     try {
-      ok = newton_.solve(p, x, fail);
-    } catch (const InputError& e) {
-      throw NumericalError(std::string("statics: ") + e.what(), s.t);
-    } catch (const SingularMatrix& e) {
+      newton_.solve(p, x);
+    } catch (const ConvergenceError& e) {
+      why = e.why();
+      rec = e.record();
+    } catch (const SingularMatrixError& e) {
       std::ostringstream os;
       os << "statics: singular stiffness matrix at load factor " << target;
       if (e.column() >= 0) os << "; unconstrained: " << sys_.dofs().label(e.column());
       throw NumericalError(os.str(), s.t);
     }
+    bool ok = why.empty();
     if (ok) {
       s.z.head(sys_.nUnknowns()) = x;
       ok = s.z.allFinite();
@@ -73,9 +75,9 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
       s.z = saved;
       if (bisections >= opt_.maxBisections) {
         std::ostringstream os;
-        os << "statics: " << (fail.reason.empty() ? "non-finite state" : fail.reason) << " at load factor "
-           << target << " after " << bisections << " bisections; max |residual| = " << fail.residual;
-        if (fail.worstIndex >= 0) os << " at " << sys_.dofs().label(fail.worstIndex);
+        os << "statics: " << (why.empty() ? "non-finite state" : why) << " at load factor "
+           << target << " after " << bisections << " bisections; max |residual| = " << rec.residual;
+        if (rec.worstIndex >= 0) os << " at " << sys_.dofs().label(rec.worstIndex);
         throw NumericalError(os.str(), s.t);
       }
       inc *= 0.5;

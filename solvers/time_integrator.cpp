@@ -114,7 +114,7 @@ void TimeIntegrator::initialize(State& s) {
   sys_.checkState(s.eval());
 }
 
-bool TimeIntegrator::tryStep(State& s, double h, std::string& why) {
+void TimeIntegrator::tryStep(State& s, double h) {
   if (h != hCurrent_) {
     newton_.invalidate();  // the iteration matrix depends on h
     hCurrent_ = h;
@@ -122,46 +122,42 @@ bool TimeIntegrator::tryStep(State& s, double h, std::string& why) {
   StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_, work_);
   Eigen::VectorXd& x = guess_;
   p.initialGuess(x);
-  NewtonFailure fail;
-  bool ok;
   try {
-    ok = newton_.solve(p, x, fail);
-  } catch (const SingularMatrix& e) {
+    newton_.solve(p, x);
+  } catch (const SingularMatrixError& e) {
     std::ostringstream os;
     os << "singular iteration matrix at t = " << s.t + h;
     if (e.column() >= 0) os << "; unconstrained or massless: " << sys_.dofs().label(e.column());
     throw NumericalError(os.str(), s.t + h);
-  }
-  if (!ok) {
+  } catch (const ConvergenceError& e) {
     std::ostringstream os;
-    os << fail.reason << " at t = " << s.t + h << " (h = " << h << "); max |residual| = " << fail.residual;
-    if (fail.worstIndex >= 0) os << " at " << sys_.dofs().label(fail.worstIndex);
-    why = os.str();
-    return false;
+    os << e.why() << " at t = " << s.t + h << " (h = " << h << "); max |residual| = " << e.record().residual;
+    if (e.record().worstIndex >= 0) os << " at " << sys_.dofs().label(e.record().worstIndex);
+    throw ConvergenceError(os.str(), e.record(), s.t + h);
   }
   p.setState(x);
   State& n = p.state();
   if (!n.z.allFinite() || !n.zd.allFinite() || !n.zdd.allFinite()) {
-    why = "the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h);
-    return false;
+    throw ConvergenceError("the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h), {}, s.t + h);
   }
   p.pseudoAcceleration(acc_);
   std::swap(s, n);
-  return true;
 }
 
 void TimeIntegrator::advance(State& s, double h, int depth) {
-  std::string why;
   if (opt_.maxHalvings == 0) {  // no retry: no copy of the state needed
-    if (!tryStep(s, h, why)) throw NumericalError(why, s.t + h);
+    tryStep(s, h);
     return;
   }
   const State saved = s;
   const Eigen::VectorXd savedAcc = acc_;
-  if (tryStep(s, h, why)) return;
-  if (depth >= opt_.maxHalvings) {
-    if (opt_.maxHalvings > 0) why += " (after " + std::to_string(depth) + " step halvings)";
-    throw NumericalError(why, s.t + h);
+  try {
+    tryStep(s, h);
+    return;
+  } catch (const ConvergenceError& e) {
+    if (depth >= opt_.maxHalvings)
+      throw ConvergenceError(std::string(e.what()) + " (after " + std::to_string(depth) + " step halvings)", e.record(),
+                             e.time());
   }
   s = saved;
   acc_ = savedAcc;
@@ -174,8 +170,9 @@ void TimeIntegrator::step(State& s) {
   const double t1 = s.t + opt_.dt;
   try {
     advance(s, opt_.dt, 0);
-  } catch (const InputError& e) {  // e.g. a time function that is not finite at t1
-    throw NumericalError(e.what(), t1);
+  } catch (const NumericalError& e) {  // e.g. a time function that is not finite at t1
+    if (std::isnan(e.time())) throw NumericalError(e.what(), t1);
+    throw;
   }
   s.t = t1;  // keep the nominal time grid exact after halvings
   sys_.checkState(s.eval());

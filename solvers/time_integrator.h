@@ -52,7 +52,8 @@ class TimeIntegrator {
 
  private:
   class StepProblem;
-  bool tryStep(State& s, double h, std::string& why);
+  /// One step of size h; throws ConvergenceError (s unchanged then) when Newton fails.
+  void tryStep(State& s, double h);
   void advance(State& s, double h, int depth);
   System& sys_;
   IntegratorOptions opt_;

@@ -12,7 +12,7 @@ class BodyLoad final : public Load {
  public:
   BodyLoad(std::string name, const RigidBody2D& body, std::array<double, 3> value, std::array<double, 2> point,
            TimeFunctionPtr scale);
-  std::string kind() const override { return "bodyLoad"; }
+  std::string typeName() const override { return "bodyLoad"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;

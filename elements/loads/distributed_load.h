@@ -19,7 +19,7 @@ class DistributedLoad final : public Load {
   /// Acts on elements [firstElement, lastElement] of `beam`; the value is global.
   DistributedLoad(std::string name, const Beam2D& beam, int firstElement, int lastElement,
                   std::array<double, 3> value, TimeFunctionPtr scale);
-  std::string kind() const override { return "distributedLoad"; }
+  std::string typeName() const override { return "distributedLoad"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;

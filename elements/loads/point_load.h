@@ -12,7 +12,7 @@ class PointLoad final : public Load {
  public:
   PointLoad(std::string name, const Beam2D& beam, double xi, std::array<double, 3> value,
             TimeFunctionPtr scale);
-  std::string kind() const override { return "pointLoad"; }
+  std::string typeName() const override { return "pointLoad"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
@@ -30,7 +30,7 @@ class PointLoad final : public Load {
 class NodalLoad final : public Load {
  public:
   NodalLoad(std::string name, std::vector<CoordId> coords, std::vector<double> values, TimeFunctionPtr scale);
-  std::string kind() const override { return "nodalLoad"; }
+  std::string typeName() const override { return "nodalLoad"; }
   void bind(const DofMap& dofs, SparseAssembler&) override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval&, const JacobianCoefficients&, SparseAssembler&) const override {}

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "apps/register_all.h"
+#include "scene/standard_tags.h"
 #include "core/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

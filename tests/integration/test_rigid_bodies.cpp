@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "core/energy_sensor.h"
+#include "output/energy_sensor.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"
 

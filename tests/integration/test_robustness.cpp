@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "core/errors.h"
-#include "core/vtk_reader.h"
+#include "output/vtk_reader.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"
 #include "constraints/prescribed_coordinates.h"
@@ -120,7 +120,7 @@ TEST(Robustness, CollapsingDomainStops) {
 class NanInjector final : public Component {
  public:
   NanInjector(CoordId c) : Component("injector"), c_(c) {}
-  std::string kind() const override { return "test"; }
+  std::string typeName() const override { return "test"; }
   void bind(const DofMap& d, SparseAssembler&) override { i_ = d.index(c_); }
   void addResidual(const Eval& e, double* r) const override {
     if (e.t > 0.05) r[i_] += std::numeric_limits<double>::quiet_NaN();

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <numeric>
 
-#include "core/energy_sensor.h"
+#include "output/energy_sensor.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/vtk_reader.h"
+#include "output/vtk_reader.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {

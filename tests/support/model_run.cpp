@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "apps/register_all.h"
+#include "scene/standard_tags.h"
 #include "apps/run.h"
 
 namespace slidebeam::test {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene/loader.h"
+#include "scene/loader.h"
 
 namespace slidebeam::test {
 

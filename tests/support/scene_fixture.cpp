@@ -1,6 +1,6 @@
 #include "tests/support/scene_fixture.h"
 
-#include "apps/register_all.h"
+#include "scene/standard_tags.h"
 #include "core/errors.h"
 
 namespace slidebeam::test {

@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "core/scene/loader.h"
+#include "scene/loader.h"
 
 namespace slidebeam::test {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "apps/register_all.h"
+#include "scene/standard_tags.h"
 #include "core/errors.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"

@@ -6,7 +6,7 @@
 #include <regex>
 
 #include "apps/run.h"
-#include "core/vtk_reader.h"
+#include "output/vtk_reader.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {

@@ -1,0 +1,35 @@
+# Compile and link options of slidebeam's own targets, set per target (nothing global,
+# nothing exported: a consumer of the installed package gets none of them).
+function(slidebeam_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wno-unused-parameter)
+  if(SLIDEBEAM_NATIVE AND SLIDEBEAM_HAS_MARCH_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  if(SLIDEBEAM_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(SLIDEBEAM_ASAN)
+    target_compile_options(${target} PRIVATE -fsanitize=address -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address)
+  endif()
+  if(SLIDEBEAM_UBSAN)
+    target_compile_options(${target} PRIVATE -fsanitize=undefined -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=undefined)
+  endif()
+endfunction()
+
+# A library of one layer: sources, the source root as include directory while building
+# and include/slidebeam once installed, and the alias slidebeam::<name>.
+function(slidebeam_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(slidebeam_${name} STATIC ${L_SOURCES})
+  add_library(slidebeam::${name} ALIAS slidebeam_${name})
+  set_target_properties(slidebeam_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(slidebeam_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slidebeam>)
+  target_compile_features(slidebeam_${name} PUBLIC cxx_std_20)
+  target_link_libraries(slidebeam_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+  slidebeam_target_options(slidebeam_${name})
+  set_property(GLOBAL APPEND PROPERTY SLIDEBEAM_LAYERS slidebeam_${name})
+endfunction()

@@ -1,0 +1,90 @@
+#include "output/output.h"
+
+#include <cmath>
+
+#include "output/drawing.h"
+#include "core/system.h"
+
+namespace slidebeam {
+
+std::vector<std::string> sensorColumns(const std::vector<std::unique_ptr<Sensor>>& sensors) {
+  std::vector<std::string> c;
+  for (const auto& s : sensors)
+    for (const auto& comp : s->components()) c.push_back(s->name() + "." + comp);
+  return c;
+}
+
+Output::Output(const System& sys, const std::vector<std::unique_ptr<Sensor>>& sensors, OutputOptions opt)
+    : sys_(sys), sensors_(sensors), opt_(std::move(opt)), table_(sensorColumns(sensors)) {
+  if (!opt_.dir.empty()) {
+    csv_ = std::make_unique<CsvWriter>(opt_.dir + "/sensors.csv", table_.columns());
+    if (opt_.vtk) vtk_ = std::make_unique<VtkSeriesWriter>(opt_.dir, opt_.stem);
+  }
+  for (const auto& s : sensors) {
+    needResidual_ = needResidual_ || s->needsResidual();
+    needEnergy_ = needEnergy_ || s->needsEnergy();
+  }
+}
+
+void Output::writeRow(const State& s) {
+  std::vector<double> v;
+  // The energy account has just evaluated the residual at this state: reuse it.
+  Eigen::VectorXd r;
+  const Eigen::VectorXd* res = nullptr;
+  if (needResidual_ && needEnergy_) {
+    res = &energy_.residual();
+  } else if (needResidual_) {
+    sys_.residual(s.eval(), r);
+    res = &r;
+  }
+  SensorContext c{sys_, s, res, needEnergy_ ? &energy_ : nullptr};
+  for (const auto& sn : sensors_) sn->evaluate(c, v);
+  if (csv_) csv_->row(s.t, v);
+  if (opt_.keepTable) table_.addRow(s.t, v);
+  ++rows_;
+  lastRowT_ = s.t;
+  haveRow_ = true;
+}
+
+void Output::writeFrame(const State& s) {
+  if (!vtk_) return;
+  Drawing d;
+  drawSystem(sys_, s.eval(), d);
+  vtk_->write(s.t, d);
+  lastFrameT_ = s.t;
+}
+
+void Output::staticIncrement(const State& s, bool final) {
+  if (!final && !opt_.allLoadSteps) return;
+  if (needEnergy_) energy_.start(sys_, s);
+  writeRow(s);
+  writeFrame(s);
+}
+
+void Output::dynamicStart(const State& s, double tEnd) {
+  vtkEvery_ = opt_.vtkEvery < 0 ? (tEnd - s.t) / 20.0 : opt_.vtkEvery;
+  nextRow_ = s.t + opt_.sensorEvery;
+  nextFrame_ = s.t + vtkEvery_;
+  if (needEnergy_) energy_.start(sys_, s);
+  if (!(haveRow_ && lastRowT_ == s.t)) writeRow(s);
+  if (lastFrameT_ != s.t) writeFrame(s);
+}
+
+void Output::step(const State& s) {
+  if (needEnergy_) energy_.update(sys_, s);
+  const double eps = 1e-9 * std::max(1.0, std::abs(s.t));
+  if (opt_.sensorEvery <= 0 || s.t >= nextRow_ - eps) {
+    writeRow(s);
+    while (opt_.sensorEvery > 0 && nextRow_ <= s.t + eps) nextRow_ += opt_.sensorEvery;
+  }
+  if (vtkEvery_ <= 0 || s.t >= nextFrame_ - eps) {
+    writeFrame(s);
+    while (vtkEvery_ > 0 && nextFrame_ <= s.t + eps) nextFrame_ += vtkEvery_;
+  }
+}
+
+void Output::finish(const State& s) {
+  if (lastFrameT_ != s.t) writeFrame(s);
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,68 @@
+// Writes what a run produces: sensors.csv rows and VTK frames at the requested times,
+// and keeps the energy account when a sensor needs it. Solvers report accepted states;
+// the output decides what to write (design.md, "Interfaces other tools depend on").
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "output/csv_writer.h"
+#include "output/energy_account.h"
+#include "output/sensor.h"
+#include "output/sensor_table.h"
+#include "output/vtk_series_writer.h"
+
+namespace slidebeam {
+
+class System;
+
+struct OutputOptions {
+  std::string dir;             ///< output directory (must exist and be writable); "" writes no files
+  std::string stem = "scene";  ///< .pvd name
+  double sensorEvery = 0;      ///< [s]; 0 writes every step
+  double vtkEvery = -1;        ///< [s]; < 0: 20 frames per dynamic run; 0: every step
+  bool vtk = true;
+  bool allLoadSteps = false;   ///< write every static load increment (same t)
+  bool keepTable = true;       ///< keep the rows in memory too (table())
+};
+
+class Output {
+ public:
+  Output(const System& sys, const std::vector<std::unique_ptr<Sensor>>& sensors, OutputOptions opt);
+  /// A converged static load increment (final = the last one).
+  void staticIncrement(const State& s, bool final);
+  /// The start of a dynamic run over [s.t, tEnd]; writes s unless it was just written.
+  void dynamicStart(const State& s, double tEnd);
+  /// An accepted time step.
+  void step(const State& s);
+  /// Writes a last VTK frame if the last state was not written (interrupted runs too).
+  void finish(const State& s);
+
+  std::string csvPath() const { return csv_ ? csv_->path() : std::string(); }
+  std::string pvdPath() const { return vtk_ ? vtk_->pvdPath() : std::string(); }
+  long rows() const { return rows_; }
+  /// The rows written so far (when OutputOptions::keepTable).
+  const SensorTable& table() const { return table_; }
+  int frames() const { return vtk_ ? vtk_->frames() : 0; }
+  const EnergyAccount& energy() const { return energy_; }
+
+ private:
+  void writeRow(const State& s);
+  void writeFrame(const State& s);
+  const System& sys_;
+  const std::vector<std::unique_ptr<Sensor>>& sensors_;
+  OutputOptions opt_;
+  std::unique_ptr<CsvWriter> csv_;
+  SensorTable table_;
+  long rows_ = 0;
+  std::unique_ptr<VtkSeriesWriter> vtk_;
+  EnergyAccount energy_;
+  bool needResidual_ = false, needEnergy_ = false;
+  double lastRowT_ = -1e300, lastFrameT_ = -1e300, nextRow_ = 0, nextFrame_ = 0, vtkEvery_ = 0;
+  bool haveRow_ = false;
+};
+
+/// Column names `<sensor>.<component>` of all sensors (without `t`).
+std::vector<std::string> sensorColumns(const std::vector<std::unique_ptr<Sensor>>& sensors);
+
+}  // namespace slidebeam

@@ -1,0 +1,95 @@
+#include "output/vtk_series_writer.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace slidebeam {
+namespace {
+
+// One appended-data block: UInt64 byte count, then the raw little-endian values.
+template <class T>
+std::uint64_t appendBlock(std::string& data, const std::vector<T>& v) {
+  const std::uint64_t offset = data.size(), n = v.size() * sizeof(T);
+  data.append(reinterpret_cast<const char*>(&n), sizeof n);
+  data.append(reinterpret_cast<const char*>(v.data()), n);
+  return offset;
+}
+
+void dataArray(std::string& xml, const char* type, const std::string& name, int comps, std::uint64_t offset) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "        <DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"appended\" offset=\"%llu\"/>\n",
+                type, name.c_str(), comps, static_cast<unsigned long long>(offset));
+  xml += buf;
+}
+
+}  // namespace
+
+VtkSeriesWriter::VtkSeriesWriter(std::string dir, std::string stem) : dir_(std::move(dir)), stem_(std::move(stem)) {}
+
+void VtkSeriesWriter::write(double t, const Drawing& d) {
+  std::string xml, data;
+  char buf[256];
+  xml += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
+  std::snprintf(buf, sizeof buf, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n", d.numPoints(), d.numCells());
+  xml += buf;
+  auto arrays = [&](const char* section, const std::map<std::string, Drawing::Array>& m) {
+    xml += std::string("      <") + section + ">\n";
+    for (const auto& [name, a] : m) dataArray(xml, "Float64", name, a.components, appendBlock(data, a.data));
+    xml += std::string("      </") + section + ">\n";
+  };
+  arrays("PointData", d.pointArrays());
+  arrays("CellData", d.cellArrays());
+  std::vector<double> pts(3 * static_cast<std::size_t>(d.numPoints()));
+  for (int i = 0; i < d.numPoints(); ++i) {
+    pts[3 * i] = d.x()[i];
+    pts[3 * i + 1] = d.y()[i];
+    pts[3 * i + 2] = 0.0;
+  }
+  xml += "      <Points>\n";
+  dataArray(xml, "Float64", "Points", 3, appendBlock(data, pts));
+  xml += "      </Points>\n      <Cells>\n";
+  const std::vector<std::int64_t> conn(d.connectivity().begin(), d.connectivity().end()),
+      offs(d.cellOffsets().begin() + 1, d.cellOffsets().end());
+  std::vector<std::uint8_t> types;
+  for (auto ct : d.cellTypes()) types.push_back(static_cast<std::uint8_t>(ct));
+  dataArray(xml, "Int64", "connectivity", 1, appendBlock(data, conn));
+  dataArray(xml, "Int64", "offsets", 1, appendBlock(data, offs));
+  dataArray(xml, "UInt8", "types", 1, appendBlock(data, types));
+  xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+  const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
+  std::snprintf(buf, sizeof buf, "_%05d.vtu", frames());
+  const std::string file = stem_ + buf, path = dir_ + "/" + file;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write VTK frame '" + path + "': " + std::strerror(errno));
+  const bool ok = std::fwrite(xml.data(), 1, xml.size(), f) == xml.size() &&
+                  std::fwrite(data.data(), 1, data.size(), f) == data.size() &&
+                  std::fwrite(tail.data(), 1, tail.size(), f) == tail.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write VTK frame '" + path + "'");
+  times_.push_back(t);
+  files_.push_back(file);
+  writeIndex();
+}
+
+void VtkSeriesWriter::writeIndex() const {
+  const std::string path = pvdPath(), tmp = path + ".tmp";
+  std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                  "  <Collection>\n";
+  char buf[64];
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.12g", times_[i]);
+    s += "    <DataSet timestep=\"" + std::string(buf) + "\" group=\"\" part=\"0\" file=\"" + files_[i] + "\"/>\n";
+  }
+  s += "  </Collection>\n</VTKFile>\n";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  const bool ok = f && std::fwrite(s.data(), 1, s.size(), f) == s.size();
+  if (f && std::fclose(f) != 0) throw std::runtime_error("cannot write '" + tmp + "'");
+  if (!ok) throw std::runtime_error("cannot write '" + tmp + "'");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot replace '" + path + "'");
+}
+
+}  // namespace slidebeam

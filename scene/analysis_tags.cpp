@@ -1,0 +1,61 @@
+// Scene tags of analyses: <static> and <dynamic>, with their Newton and linear-solver
+// options.
+#include "scene/tag_families.h"
+
+#include "core/errors.h"
+#include "solvers/analysis.h"
+
+namespace slidebeam {
+namespace {
+
+void newtonOptions(const Tag& t, NewtonOptions& n) {
+  n.rtol = t.positive("tol", n.rtol);
+  n.atol = t.positive("atol", n.rtol);
+  n.maxIterations = t.integer("maxIterations", n.maxIterations, 1);
+  if (n.maxIterations > 1000) t.fail("maxIterations", "at most 1000");
+}
+
+void staticTag(const Tag& t, SceneBuilder& b) {
+  StaticOptions o;
+  o.loadSteps = t.integer("loadSteps", 1, 1);
+  if (o.loadSteps > 1000000) t.fail("loadSteps", "more than 1000000 load steps");
+  o.maxBisections = t.integer("maxBisections", o.maxBisections, 0);
+  if (o.maxBisections > 30) t.fail("maxBisections", "at most 30");
+  newtonOptions(t, o.newton);
+  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  for (const auto& a : b.model().analyses())
+    if (a->name() == "dynamic") t.fail("", "<static> must come before <dynamic>");
+  b.model().addStatic(o);
+  t.noChildren();
+}
+
+void dynamicTag(const Tag& t, SceneBuilder& b) {
+  IntegratorOptions o;
+  const std::string scheme = t.choice("integrator", {"trapezoidal", "generalizedAlpha"}, "trapezoidal");
+  o.scheme = scheme == "trapezoidal" ? IntegratorOptions::Scheme::Trapezoidal : IntegratorOptions::Scheme::GeneralizedAlpha;
+  o.rhoInf = t.number("rhoInf", 0.9);
+  if (o.rhoInf < 0 || o.rhoInf > 1) t.fail("rhoInf", "must be in [0, 1]");
+  if (scheme == "trapezoidal" && t.has("rhoInf")) t.fail("rhoInf", "applies to integrator=\"generalizedAlpha\" only");
+  o.dt = t.positive("dt");
+  const double tStart = b.model().endTime();
+  const double tEnd = t.number("tEnd");
+  if (!(tEnd > tStart)) t.fail("tEnd", "must be after the start time " + std::to_string(tStart));
+  if ((tEnd - tStart) / o.dt > 1e8) t.fail("dt", "more than 1e8 steps");
+  o.maxHalvings = t.integer("maxHalvings", 0, 0);
+  if (o.maxHalvings > 20) t.fail("maxHalvings", "at most 20 (a step of dt/1e6)");
+  o.newton.modified = t.choice("newton", {"modified", "full"}, "modified") == "modified";
+  o.newton.refreshRate = t.positive("refreshRate", o.newton.refreshRate);
+  newtonOptions(t, o.newton);
+  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  b.model().addDynamic(o, tEnd);
+  t.noChildren();
+}
+
+}  // namespace
+
+void registerAnalysisTags(TagRegistry& r) {
+  r.add("static", staticTag);
+  r.add("dynamic", dynamicTag);
+}
+
+}  // namespace slidebeam

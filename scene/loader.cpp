@@ -1,0 +1,164 @@
+#include "scene/loader.h"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <set>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace slidebeam {
+
+std::string SceneBuilder::newName(const Tag& t) {
+  const std::string n = t.id();
+  if (!n.empty()) {
+    if (scene_.model.find(n)) t.fail("name", "the name '" + n + "' is already used by another object");
+    return n;
+  }
+  return t.tag() + "#" + std::to_string(++counter_);
+}
+
+std::string SceneBuilder::suggestion(const std::string& n) const {
+  std::vector<std::string> names;
+  for (const auto& c : scene_.model.system().components()) names.push_back(c->name());
+  const std::string near = nearestName(n, names);
+  return near.empty() ? "" : " (did you mean '" + near + "'?)";
+}
+
+void TagRegistry::add(const std::string& tag, TagFactory f) { tags_[tag] = std::move(f); }
+void TagRegistry::addSensor(const std::string& key, TagFactory f) { sensors_.emplace_back(key, std::move(f)); }
+
+const TagFactory* TagRegistry::find(const std::string& tag) const {
+  auto it = tags_.find(tag);
+  return it == tags_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> TagRegistry::tags() const {
+  std::vector<std::string> t;
+  for (const auto& kv : tags_) t.push_back(kv.first);
+  t.push_back("parameter");
+  t.push_back("sensor");
+  return t;
+}
+
+namespace {
+
+void sensorTag(const Tag& t, SceneBuilder& b, const TagRegistry& reg) {
+  for (const auto& [key, f] : reg.sensors())
+    if (t.has(key)) {
+      if (t.id().empty()) t.fail("name", "a sensor needs a name (it names the sensors.csv columns)");
+      for (const auto& s : b.model().sensors())
+        if (s->name() == t.id()) t.fail("name", "another sensor is already named '" + t.id() + "'");
+      f(t, b);
+      return;
+    }
+  std::string keys;
+  for (const auto& kv : reg.sensors()) keys += (keys.empty() ? "" : ", ") + kv.first;
+  t.fail("", "a sensor needs one of the attributes " + keys);
+}
+
+Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides& overrides,
+            const TagRegistry& reg) {
+  Scene scene;
+  scene.file = file;
+  scene.stem = std::filesystem::path(file).stem().string();
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "scene")
+    throw InputError::atLocation(file + ":" + std::to_string(root ? root->GetLineNum() : 1) +
+                                 ": the root element must be <scene>");
+  {
+    Tag rt(root, file, scene.params);
+    scene.name = rt.str("name", scene.stem);
+    rt.finish();
+  }
+  // Pass 1: parameters in order, with overrides replacing their values.
+  std::map<std::string, std::string> over(overrides.begin(), overrides.end());
+  std::set<std::string> used;
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement("parameter"); e; e = e->NextSiblingElement("parameter")) {
+    Tag t(e, file, scene.params);
+    const std::string n = t.str("name");
+    std::string text = t.str("value");
+    if (auto it = over.find(n); it != over.end()) {
+      text = it->second;
+      used.insert(n);
+    }
+    double v;
+    try {
+      v = evaluate(text, scene.params);
+    } catch (const InputError& ex) {
+      t.fail(over.count(n) ? "value (from --set)" : "value", ex.what());
+    }
+    if (scene.params.has(n)) t.fail("name", "parameter '" + n + "' is defined twice");
+    try {
+      scene.params.set(n, v);
+    } catch (const InputError& ex) {
+      t.fail("name", ex.what());
+    }
+    t.finish();
+    t.noChildren();
+  }
+  for (const auto& [n, v] : overrides)
+    if (!used.count(n)) {
+      std::vector<std::string> names;
+      for (const auto& kv : scene.params.values()) names.push_back(kv.first);
+      const std::string near = nearestName(n, names);
+      throw InputError(file + ": --set " + n + "=" + v + ": the scene has no parameter '" + n + "'" +
+                       (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+  // Pass 2: everything else, in document order.
+  SceneBuilder b(scene);
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string name = e->Name();
+    if (name == "parameter") continue;
+    Tag t(e, file, scene.params);
+    const TagFactory* f = reg.find(name);
+    if (name != "sensor" && !f) {
+      const std::string near = nearestName(name, reg.tags());
+      t.fail("", "unknown element <" + name + ">" + (near.empty() ? "" : " (did you mean <" + near + ">?)"));
+    }
+    // Errors raised by the objects themselves get this tag's location.
+    try {
+      if (name == "sensor") sensorTag(t, b, reg);
+      else (*f)(t, b);
+    } catch (const InputError& ex) {
+      if (ex.located()) throw;
+      t.fail("", ex.what());
+    } catch (const Error& ex) {  // e.g. a function that is not finite where it is evaluated
+      t.fail("", ex.what());
+    }
+    t.finish();
+  }
+  if (scene.model.analyses().empty())
+    throw InputError(file + ": the scene has no analysis; add <static .../> and/or <dynamic .../>");
+  try {
+    scene.model.finalize();
+  } catch (const InputError& ex) {
+    throw InputError(file + ": " + ex.what());
+  }
+  return scene;
+}
+
+}  // namespace
+
+Scene loadSceneText(const std::string& text, const std::string& fileName, const Overrides& overrides,
+                    const TagRegistry& registry) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    std::ostringstream os;
+    os << fileName << ":" << doc.ErrorLineNum() << ": malformed XML: " << doc.ErrorStr();
+    throw InputError::atLocation(os.str());
+  }
+  return build(doc, fileName, overrides, registry);
+}
+
+Scene loadScene(const std::string& path, const Overrides& overrides, const TagRegistry& registry) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path + ": cannot open the scene file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return loadSceneText(ss.str(), path, overrides, registry);
+}
+
+}  // namespace slidebeam

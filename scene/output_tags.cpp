@@ -1,0 +1,25 @@
+// Output tags: <output> (sampling of sensors.csv and the series) and the energy sensor.
+#include "output/energy_sensor.h"
+#include "scene/loader.h"
+
+namespace slidebeam {
+
+void registerOutputTags(TagRegistry& r) {
+  r.add("output", [](const Tag& t, SceneBuilder& b) {
+    OutputOptions& o = b.model().output();
+    o.sensorEvery = t.number("sensorEvery", 0.0);
+    if (o.sensorEvery < 0) t.fail("sensorEvery", "must not be negative");
+    if (t.has("vtkEvery")) {
+      o.vtkEvery = t.number("vtkEvery");
+      if (o.vtkEvery < 0) t.fail("vtkEvery", "must not be negative");
+    }
+    o.vtk = t.flag("vtk", true);
+    t.noChildren();
+  });
+  r.addSensor("energy", [](const Tag& t, SceneBuilder& b) {
+    t.flag("energy", true);
+    b.model().addSensor<EnergySensor>(t.id());
+  });
+}
+
+}  // namespace slidebeam
