@@ -154,6 +154,7 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
   rs.stem = scene.stem;
   rs.allLoadSteps = opt.allLoadSteps;
   rs.stop = stop;
+  rs.keepTable = false;  // the CLI reads nothing back: rows live in sensors.csv only
   rs.observer = &obs;
   const RunResult r = scene.model.run(rs);
   int code = kOk;

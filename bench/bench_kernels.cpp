@@ -15,10 +15,10 @@ Scene sceneFor(bool sliding) {
 
 void residual(benchmark::State& st, bool sliding) {
   Scene sc = sceneFor(sliding);
-  Component& beam = *sc.system->components().front();
-  State s = sc.system->makeState();
-  for (int i = 0; i < sc.system->dofs().nFree(); ++i) s.z[i] += 1e-3 * std::sin(0.37 * i);
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(sc.system->size());
+  Component& beam = *sc.model.system().components().front();
+  State s = sc.model.system().makeState();
+  for (int i = 0; i < sc.model.system().dofs().nFree(); ++i) s.z[i] += 1e-3 * std::sin(0.37 * i);
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(sc.model.system().size());
   const Eval e = s.eval();
   for (auto _ : st) {
     beam.addResidual(e, r.data());
@@ -31,7 +31,7 @@ void residual(benchmark::State& st, bool sliding) {
 // guide and load), per element.
 void tangent(benchmark::State& st, bool sliding) {
   Scene sc = sceneFor(sliding);
-  System& sys = *sc.system;
+  System& sys = sc.model.system();
   State s = sys.makeState();
   for (int i = 0; i < sys.dofs().nFree(); ++i) s.z[i] += 1e-3 * std::sin(0.37 * i);
   for (auto _ : st) {
@@ -59,10 +59,10 @@ namespace {
 // Residual of each component of the dynamic spaghetti model (600 elements), in order.
 void BM_SpaghettiComponentResidual(benchmark::State& st) {
   Scene sc = load("models/paper/sliding_spaghetti.xml");
-  State s = sc.system->makeState();
-  Component& c = *sc.system->components().at(st.range(0));
+  State s = sc.model.system().makeState();
+  Component& c = *sc.model.system().components().at(st.range(0));
   st.SetLabel(c.typeName() + " '" + c.name() + "'");
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(sc.system->size());
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(sc.model.system().size());
   for (auto _ : st) {
     c.addResidual(s.eval(), r.data());
     benchmark::DoNotOptimize(r.data());
@@ -84,18 +84,18 @@ namespace {
 // Output cost of one frame of the spaghetti: drawing the model, and writing the .vtu.
 void BM_SpaghettiDrawFrame(benchmark::State& st) {
   Scene sc = load("models/paper/sliding_spaghetti.xml");
-  State s = sc.system->makeState();
+  State s = sc.model.system().makeState();
   for (auto _ : st) {
     Drawing d;
-    drawSystem(*sc.system, s.eval(), d);
+    drawSystem(sc.model.system(), s.eval(), d);
     benchmark::DoNotOptimize(d.numPoints());
   }
 }
 void BM_SpaghettiWriteFrame(benchmark::State& st) {
   Scene sc = load("models/paper/sliding_spaghetti.xml");
-  State s = sc.system->makeState();
+  State s = sc.model.system().makeState();
   Drawing d;
-  drawSystem(*sc.system, s.eval(), d);
+  drawSystem(sc.model.system(), s.eval(), d);
   const std::string dir = std::filesystem::temp_directory_path().string();
   VtkSeriesWriter w(dir, "bench_frame");
   for (auto _ : st) w.write(0.0, d);

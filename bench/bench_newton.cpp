@@ -17,11 +17,11 @@ struct Setup {
   Eigen::VectorXd r;
   explicit Setup(int n)
       : sc(load("models/paper/sliding_spaghetti_static.xml", {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}})),
-        s(sc.system->makeState()) {
-    for (int i = 0; i < sc.system->dofs().nFree(); ++i) s.z[i] += 1e-4 * std::sin(0.37 * i);
-    sc.system->jacobian(s.eval(), coeffs());
-    lin->analyze(sc.system->matrix());
-    lin->factorize(sc.system->matrix());
+        s(sc.model.system().makeState()) {
+    for (int i = 0; i < sc.model.system().dofs().nFree(); ++i) s.z[i] += 1e-4 * std::sin(0.37 * i);
+    sc.model.system().jacobian(s.eval(), coeffs());
+    lin->analyze(sc.model.system().matrix());
+    lin->factorize(sc.model.system().matrix());
   }
   static JacobianCoefficients coeffs() { return {1.0, 4e3, 1.6e7}; }  // trapezoidal, dt = 5e-4
 };
@@ -29,15 +29,15 @@ struct Setup {
 void BM_NewtonIterationFull(benchmark::State& st) {
   Setup u(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    u.sc.system->residual(u.s.eval(), u.r);
-    u.sc.system->jacobian(u.s.eval(), Setup::coeffs());
-    u.lin->factorize(u.sc.system->matrix());
+    u.sc.model.system().residual(u.s.eval(), u.r);
+    u.sc.model.system().jacobian(u.s.eval(), Setup::coeffs());
+    u.lin->factorize(u.sc.model.system().matrix());
     u.lin->solve(u.r.data());
     benchmark::DoNotOptimize(u.r.data());
   }
   st.counters["elements"] = static_cast<double>(st.range(0));
-  st.counters["unknowns"] = u.sc.system->nUnknowns();
-  st.counters["nnz_A"] = static_cast<double>(u.sc.system->matrix().rowIdx.size());
+  st.counters["unknowns"] = u.sc.model.system().nUnknowns();
+  st.counters["nnz_A"] = static_cast<double>(u.sc.model.system().matrix().rowIdx.size());
   st.counters["nnz_LU"] = u.lin->factorSize().nnzL + u.lin->factorSize().nnzU;
   st.counters["us_per_1000_elements"] =
       benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
@@ -46,7 +46,7 @@ void BM_NewtonIterationFull(benchmark::State& st) {
 void BM_NewtonIterationModified(benchmark::State& st) {
   Setup u(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    u.sc.system->residual(u.s.eval(), u.r);
+    u.sc.model.system().residual(u.s.eval(), u.r);
     u.lin->solve(u.r.data());
     benchmark::DoNotOptimize(u.r.data());
   }
@@ -72,14 +72,14 @@ namespace {
 void BM_SystemResidual(benchmark::State& st) {
   Setup u(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    u.sc.system->residual(u.s.eval(), u.r);
+    u.sc.model.system().residual(u.s.eval(), u.r);
     benchmark::DoNotOptimize(u.r.data());
   }
 }
 void BM_LinearSolve(benchmark::State& st) {
   Setup u(static_cast<int>(st.range(0)));
-  u.sc.system->residual(u.s.eval(), u.r);
-  Eigen::VectorXd b = u.r.head(u.sc.system->nUnknowns());
+  u.sc.model.system().residual(u.s.eval(), u.r);
+  Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
   for (auto _ : st) {
     Eigen::VectorXd x = b;
     u.lin->solve(x.data());

@@ -77,10 +77,10 @@ void BM_SpaghettiTimePerStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   for (auto _ : st) {
     Scene sc = load("models/paper/sliding_spaghetti.xml", {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}});
-    State s = sc.system->makeState(sc.t0);
-    StaticSolver(*sc.system, StaticOptions{10}).solve(s);
-    const auto& dyn = dynamic_cast<const DynamicAnalysis&>(*sc.analyses.at(1));
-    TimeIntegrator ti(*sc.system, dyn.options());
+    State s = sc.model.system().makeState(sc.model.startTime());
+    StaticSolver(sc.model.system(), StaticOptions{10}).solve(s);
+    const auto& dyn = dynamic_cast<const DynamicAnalysis&>(*sc.model.analyses().at(1));
+    TimeIntegrator ti(sc.model.system(), dyn.options());
     ti.initialize(s);
     const long it0 = ti.stats().newton.iterations, j0 = ti.stats().newton.jacobians;
     const auto t0 = std::chrono::steady_clock::now();

@@ -18,17 +18,14 @@ Scene load(const std::string& rel, const Overrides& o) {
 double run(Scene& scene, RunCounters* counters, std::string* outDir) {
   std::string tmpl = (std::filesystem::temp_directory_path() / "sb-bench-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-  scene.output.dir = tmpl;
-  scene.output.stem = scene.stem;
-  Output out(*scene.system, scene.sensors, scene.output);
-  RunControl rc;
-  State s = scene.system->makeState(scene.t0);
-  for (auto& a : scene.analyses)
-    if (!a->run(scene, s, out, rc)) throw std::runtime_error("run stopped");
-  out.finish(s);
-  if (counters) *counters = rc.counters;
+  RunSettings rs;
+  rs.outDir = tmpl;
+  rs.stem = scene.stem;
+  const RunResult r = scene.model.run(rs);
+  if (!r.ok()) throw std::runtime_error("run did not complete: " + r.reason);
+  if (counters) *counters = r.counters;
   if (outDir) *outDir = tmpl;
-  return rc.counters.solverSeconds;
+  return r.counters.solverSeconds;
 }
 
 double lastValue(const std::string& outDir, const std::string& column) {

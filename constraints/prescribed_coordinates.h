@@ -28,6 +28,7 @@ class PrescribedCoordinates final : public Component {
   /// force the support exerts on the model, named by the coordinate); `lambda` adds
   /// λ_j = −R_j as lambda_<coordinate>. The reaction columns are always written.
   std::vector<std::string> reactionFields() const override;
+  std::vector<std::string> defaultReactionFields() const override { return {"reaction"}; }
   std::vector<ReactionColumn> reactionColumns(const std::vector<std::string>& fields) const override;
   bool reactionsNeedResidual() const override { return true; }
   double reaction(int id, const Eval& e, const double* residual) const override;

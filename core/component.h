@@ -79,6 +79,8 @@ class Component : public CoordinateOwner {
   /// reaction(id, ...). `residual` is the full residual at the state (its driven rows
   /// are reaction forces); it is computed only when reactionsNeedResidual() is true.
   virtual std::vector<std::string> reactionFields() const { return {}; }
+  /// The selection when a sensor names no fields (default: all of reactionFields()).
+  virtual std::vector<std::string> defaultReactionFields() const { return reactionFields(); }
   virtual std::vector<ReactionColumn> reactionColumns(const std::vector<std::string>& fields) const;
   virtual bool reactionsNeedResidual() const { return false; }
   /// Value of reaction column `id` [N, N m, or the unit the column states]; NaN when not

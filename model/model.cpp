@@ -104,6 +104,7 @@ RunResult Model::run(const RunSettings& settings) {
     opt.dir = settings.outDir;
     opt.stem = settings.stem;
     opt.allLoadSteps = settings.allLoadSteps;
+    opt.keepTable = settings.keepTable;
     out = std::make_unique<Output>(*system_, sensors_, opt);
     s = system_->makeState(t0_);
   } catch (const InputError& e) {

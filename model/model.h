@@ -53,6 +53,7 @@ struct RunSettings {
   std::string stem = "model";  ///< name of the .pvd series
   bool allLoadSteps = false;   ///< a row and a frame for every static load increment
   const std::atomic<bool>* stop = nullptr;  ///< checked after every step (signals)
+  bool keepTable = true;  ///< return the sensor rows in RunResult::sensors (memory grows with rows)
   RunObserver* observer = nullptr;
 };
 

@@ -65,7 +65,8 @@ void constraintSensorTag(const Tag& t, SceneBuilder& b) {
   if (!c) t.fail("constraint", "no object named '" + n + "' is defined before this point");
   const std::vector<std::string> valid = c->reactionFields();
   if (valid.empty()) t.fail("constraint", "'" + n + "' is a " + c->typeName() + ", which has no reactions");
-  b.model().addSensor<ReactionSensor>(t.id(), *c, t.fields("fields", valid));
+  b.model().addSensor<ReactionSensor>(t.id(), *c,
+                                      t.has("fields") ? t.fields("fields", valid) : c->defaultReactionFields());
   t.noChildren();
 }
 

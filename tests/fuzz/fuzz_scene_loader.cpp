@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     slidebeam::Scene s = slidebeam::loadSceneText(text, "fuzz.xml", {}, slidebeam::allTags());
     // A loaded scene must also give a consistent initial state.
-    slidebeam::State st = s.system->makeState(s.t0);
+    slidebeam::State st = s.model.system().makeState(s.model.startTime());
     (void)st;
   } catch (const slidebeam::InputError&) {
   }

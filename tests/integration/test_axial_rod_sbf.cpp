@@ -57,7 +57,7 @@ TEST(AxialRodSbf, SpatiallyFixedSectionsFollowTheExactSolution) {
 
 double energyDrift(unsigned omit) {
   Scene sc = test::loadModel("models/paper/axial_rod_sbf.xml", {{"n", "64"}});
-  dynamic_cast<SlidingBeam2D&>(*sc.system->find("rod")).setOmittedTerms(omit);
+  dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("rod")).setOmittedTerms(omit);
   const auto c = test::runLoaded(sc);
   const auto bal = c.col("energy.balance"), work = c.col("energy.work_load");
   double e = 0, scale = 0;

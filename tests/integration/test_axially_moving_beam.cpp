@@ -88,7 +88,7 @@ double fitFrequency(const std::vector<double>& t, const std::vector<double>& w, 
 
 double stringFrequencyError(double v0, int n, unsigned omit = 0) {
   Scene sc = test::loadModel("models/benchmarks/travelling_string.xml", {{"v0", std::to_string(v0)}, {"n", std::to_string(n)}});
-  dynamic_cast<SlidingBeam2D&>(*sc.system->find("beam")).setOmittedTerms(omit);
+  dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("beam")).setOmittedTerms(omit);
   const auto c = test::runLoaded(sc);
   const double EA = 100, eps0 = 0.1, rhoA = 1, D = 1;
   const double N = EA * eps0, mu = rhoA / (1 + eps0), cw = std::sqrt(N / mu), v = (1 + eps0) * v0;

@@ -25,7 +25,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 }
 test::Csv runText(const std::string& xml, bool energy = false) {
   Scene sc = test::sceneFromText(xml);
-  if (energy) sc.sensors.push_back(std::make_unique<EnergySensor>("energy"));
+  if (energy) sc.model.addSensor<EnergySensor>("energy");
   return test::runLoaded(sc);
 }
 

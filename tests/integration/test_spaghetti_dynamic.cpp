@@ -80,7 +80,7 @@ struct Balance {
 
 Balance energyBalance(const char* term) {
   Scene sc = test::loadModel("models/paper/sliding_spaghetti.xml", {{"opening_term", term}});
-  sc.sensors.push_back(std::make_unique<EnergySensor>("energy"));
+  sc.model.addSensor<EnergySensor>("energy");
   const auto c = test::runLoaded(sc);
   const auto b = c.col("energy.balance"), wt = c.col("energy.work_support"), wg = c.col("energy.work_guide");
   Balance r{0, 0, wt.back(), wg.back()};

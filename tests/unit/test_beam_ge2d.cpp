@@ -21,9 +21,9 @@ const char* kArcBeam = R"(<scene>
 
 TEST(BeamGE2D, TangentsMatchFiniteDifferences) {
   Scene sc = test::sceneFromText(kArcBeam);
-  State s = sc.system->makeState();
-  test::perturb(*sc.system, s, 0.2, 3);
-  const auto c = test::checkTangents(*sc.system, s);
+  State s = sc.model.system().makeState();
+  test::perturb(sc.model.system(), s, 0.2, 3);
+  const auto c = test::checkTangents(sc.model.system(), s);
   EXPECT_LT(c.k, 1e-6);
   EXPECT_LT(c.d, 1e-9);
   EXPECT_LT(c.m, 1e-9);
@@ -31,18 +31,18 @@ TEST(BeamGE2D, TangentsMatchFiniteDifferences) {
 
 TEST(BeamGE2D, MassAndStiffnessAreSymmetric) {
   Scene sc = test::sceneFromText(kArcBeam);
-  State s = sc.system->makeState();
-  test::perturb(*sc.system, s, 0.3, 5);
+  State s = sc.model.system().makeState();
+  test::perturb(sc.model.system(), s, 0.3, 5);
   for (const JacobianCoefficients c : {JacobianCoefficients{1, 0, 0}, JacobianCoefficients{0, 0, 1}}) {
-    const Eigen::MatrixXd J = test::denseJacobian(*sc.system, s, c);
+    const Eigen::MatrixXd J = test::denseJacobian(sc.model.system(), s, c);
     EXPECT_LT((J - J.transpose()).cwiseAbs().maxCoeff(), 1e-10 * J.cwiseAbs().maxCoeff());
   }
 }
 
 TEST(BeamGE2D, StrainEnergyIsInvariantUnderRigidMotion) {
   Scene sc = test::sceneFromText(kArcBeam);
-  auto& beam = dynamic_cast<BeamGE2D&>(*sc.system->find("b"));
-  State s = sc.system->makeState();
+  auto& beam = dynamic_cast<BeamGE2D&>(*sc.model.system().find("b"));
+  State s = sc.model.system().makeState();
   // Displacements are in the free coordinates except the fixed root; build the state
   // directly: deform, then superpose a rigid rotation α about the origin and a shift.
   Eigen::VectorXd z = s.z;

@@ -20,7 +20,7 @@ TEST(SceneFuzzRegressions, EveryInputLoadsOrIsRejectedCleanly) {
     const std::string text((std::istreambuf_iterator<char>(f)), {});
     try {
       Scene s = loadSceneText(text, e.path().filename().string(), {}, allTags());
-      State st = s.system->makeState(s.t0);
+      State st = s.model.system().makeState(s.model.startTime());
       EXPECT_TRUE(st.z.allFinite()) << e.path();
     } catch (const InputError& x) {
       EXPECT_NE(std::string(x.what()).find(e.path().filename().string()), std::string::npos)

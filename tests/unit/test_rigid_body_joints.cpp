@@ -10,9 +10,9 @@ namespace {
 
 void expectExactTangents(const std::string& xml, unsigned seed, double amp = 0.1) {
   Scene sc = test::sceneFromText(xml);
-  State s = sc.system->makeState(0.2, false);  // arbitrary (inconsistent) states are fine here
-  test::perturb(*sc.system, s, amp, seed);
-  const auto c = test::checkTangents(*sc.system, s);
+  State s = sc.model.system().makeState(0.2, false);  // arbitrary (inconsistent) states are fine here
+  test::perturb(sc.model.system(), s, amp, seed);
+  const auto c = test::checkTangents(sc.model.system(), s);
   EXPECT_LT(c.k, 1e-6) << xml;
   EXPECT_LT(c.d, 1e-7) << xml;
   EXPECT_LT(c.m, 1e-7) << xml;

@@ -84,7 +84,7 @@ TEST(SceneLoader, UnknownOverrideIsAnError) {
 TEST(SceneLoader, OverridesReplaceParameterValues) {
   Scene s = test::sceneFromText(wrap(kBeam), {{"n", "2*5"}});
   EXPECT_EQ(s.params.get("n"), 10.0);
-  EXPECT_EQ(s.system->dofs().nFree(), 3 * 11);
+  EXPECT_EQ(s.model.system().dofs().nFree(), 3 * 11);
 }
 
 TEST(SceneLoader, SlidingBeamDomainErrors) {

@@ -30,9 +30,9 @@ const char* kGuided = R"(<scene>
 
 TEST(SlidingBeam2D, AssembledTangentsMatchFiniteDifferences) {
   Scene sc = test::sceneFromText(kGuided);
-  State s = sc.system->makeState(0.3);
-  test::perturb(*sc.system, s, 0.05, 17);
-  const auto c = test::checkTangents(*sc.system, s);
+  State s = sc.model.system().makeState(0.3);
+  test::perturb(sc.model.system(), s, 0.05, 17);
+  const auto c = test::checkTangents(sc.model.system(), s);
   EXPECT_LT(c.k, 1e-6);
   EXPECT_LT(c.d, 1e-7);
   EXPECT_LT(c.m, 1e-7);
@@ -42,9 +42,9 @@ TEST(SlidingBeam2D, OpeningTermOffKeepsTangentsExact) {
   std::string xml = kGuided;
   xml.replace(xml.find("fixRotation=\"1\""), 15, "openingTerm=\"0\"");
   Scene sc = test::sceneFromText(xml);
-  State s = sc.system->makeState(0.1);
-  test::perturb(*sc.system, s, 0.05, 4);
-  EXPECT_LT(test::checkTangents(*sc.system, s).k, 1e-6);
+  State s = sc.model.system().makeState(0.1);
+  test::perturb(sc.model.system(), s, 0.05, 4);
+  EXPECT_LT(test::checkTangents(sc.model.system(), s).k, 1e-6);
 }
 
 TEST(SlidingBeam2D, StaticStiffnessOfGuidedBeamIsSymmetricWithoutOpeningTerm) {
@@ -57,11 +57,11 @@ TEST(SlidingBeam2D, StaticStiffnessOfGuidedBeamIsSymmetricWithoutOpeningTerm) {
     <prismaticGuide name="g" beam="b" domain="in" opening="1 0" openingTerm="0"/>
     <distributedLoad beam="b" f1="1" f2="-20" m="2"/>
     <static/></scene>)");
-  State s = sc.system->makeState(0.0);
-  test::perturb(*sc.system, s, 0.05, 9);
+  State s = sc.model.system().makeState(0.0);
+  test::perturb(sc.model.system(), s, 0.05, 9);
   s.zd.setZero();
   s.zdd.setZero();
-  const Eigen::MatrixXd K = test::denseJacobian(*sc.system, s, {1, 0, 0});
+  const Eigen::MatrixXd K = test::denseJacobian(sc.model.system(), s, {1, 0, 0});
   EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * K.cwiseAbs().maxCoeff());
 }
 
@@ -78,8 +78,8 @@ TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
       </slidingBeam>
       <section beam="b" at="mid.start" x="1"/><section beam="b" at="mid.end" x="3"/>)") + load + "<static/></scene>";
     Scene sc = test::sceneFromText(xml);
-    auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.system->find("b"));
-    State s = sc.system->makeState();
+    auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
+    State s = sc.model.system().makeState();
     // Material field U(X) = A + B X (linear: exact in every domain), boundaries moved.
     const double A[3] = {0.01, -0.02, 0.03}, B[3] = {0.05, 0.1, -0.04};
     s.z[beam.boundaryIndex(1)] = 1.1;
@@ -98,7 +98,7 @@ TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
         for (int c = 0; c < 3; ++c) dz[beam.index(n, c)] = B[c] * dX;
       }
       std::array<Eigen::VectorXd, 4> r;
-      sc.system->channelResiduals(s.eval(), r);
+      sc.model.system().channelResiduals(s.eval(), r);
       EXPECT_NEAR(r[static_cast<int>(WorkChannel::Load)].dot(dz), 0.0, 1e-9) << load << " boundary " << k;
     }
   }
@@ -123,11 +123,11 @@ TEST(SlidingBeam2D, MaterialBoundariesReproduceBeamGE2DResidual) {
   add(1, 1.5, 3, false);
   add(1.5, 3, 5, false);
   Scene ge = test::sceneFromText("<scene><beam name=\"b\" nodes=\"" + nodes + "\" " + section + "/><static/></scene>");
-  auto& S = dynamic_cast<SlidingBeam2D&>(*sb.system->find("b"));
-  auto& G = dynamic_cast<BeamGE2D&>(*ge.system->find("b"));
+  auto& S = dynamic_cast<SlidingBeam2D&>(*sb.model.system().find("b"));
+  auto& G = dynamic_cast<BeamGE2D&>(*ge.model.system().find("b"));
   ASSERT_EQ(S.numNodes(), G.numNodes());
-  State ss = sb.system->makeState(), sg = ge.system->makeState();
-  test::perturb(*ge.system, sg, 0.2, 8);
+  State ss = sb.model.system().makeState(), sg = ge.model.system().makeState();
+  test::perturb(ge.model.system(), sg, 0.2, 8);
   for (int n = 0; n < G.numNodes(); ++n)
     for (int c = 0; c < 3; ++c) {
       ss.z[S.index(n, c)] = sg.z[G.index(n, c)];
@@ -135,8 +135,8 @@ TEST(SlidingBeam2D, MaterialBoundariesReproduceBeamGE2DResidual) {
       ss.zdd[S.index(n, c)] = sg.zdd[G.index(n, c)];
     }
   Eigen::VectorXd rs, rg;
-  sb.system->residual(ss.eval(), rs);
-  ge.system->residual(sg.eval(), rg);
+  sb.model.system().residual(ss.eval(), rs);
+  ge.model.system().residual(sg.eval(), rg);
   double d = 0, m = 0;
   for (int n = 0; n < G.numNodes(); ++n)
     for (int c = 0; c < 3; ++c) {
@@ -150,7 +150,7 @@ TEST(SlidingBeam2D, OuterBoundaryCannotDependOnTheDeformation) {
   Scene sc = test::sceneFromText(R"(<scene>
     <slidingBeam name="b" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="2"/>
       <domain name="c" length="1" elements="2"/></slidingBeam><static/></scene>)");
-  auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.system->find("b"));
+  auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
   for (int k : {0, 2}) {
     try {
       beam.setBoundaryFree(k, "test");
@@ -170,11 +170,11 @@ TEST(SlidingBeam2D, CollapsedDomainStopsWithAClearMessage) {
   Scene sc = test::sceneFromText(R"(<scene>
     <slidingBeam name="b" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="2"/>
       <domain name="c" length="1" elements="2"/></slidingBeam><static/></scene>)");
-  auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.system->find("b"));
-  State s = sc.system->makeState();
+  auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
+  State s = sc.model.system().makeState();
   s.z[beam.boundaryIndex(1)] = 2.0 - 1e-5;
   try {
-    sc.system->checkState(s.eval());
+    sc.model.system().checkState(s.eval());
     FAIL() << "no error";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("domain 'c' collapsed"), std::string::npos) << e.what();
