@@ -21,6 +21,21 @@ struct FrameSpec {
   /// Their unified indices, set by resolve().
   std::array<int, 3> body{-1, -1, -1};
   bool onBody() const { return bodyCoords[0] >= 0; }
+  /// A frame fixed to ground at (x, y) [m] with angle [rad].
+  static FrameSpec ground(double x, double y, double angle) {
+    FrameSpec f;
+    f.lx = x;
+    f.ly = y;
+    f.angle = angle;
+    return f;
+  }
+  /// A frame on a rigid body with coordinates (x, y, φ) `body`, at (lx, ly) [m] and angle
+  /// [rad] in the body frame.
+  static FrameSpec onBodyAt(std::array<CoordId, 3> body, double lx, double ly, double angle) {
+    FrameSpec f = ground(lx, ly, angle);
+    f.bodyCoords = body;
+    return f;
+  }
   void resolve(const DofMap& dofs) {
     for (int c = 0; c < 3; ++c) body[c] = bodyCoords[c] >= 0 ? dofs.index(bodyCoords[c]) : -1;
   }

@@ -61,18 +61,23 @@ double integrate(const std::function<double(double)>& f, double a, double b) {
 IntegratedAcceleration::IntegratedAcceleration(const std::string& acceleration,
                                                const ParameterSet& params, double t0, double p0,
                                                double v0)
-    : a_(acceleration, params, {"t"}), t0_(t0), p0_(p0), v0_(v0), tc_(t0), pc_(p0), vc_(v0) {}
+    : IntegratedAcceleration([e = std::make_shared<Expression>(acceleration, params, std::vector<std::string>{"t"})](
+                                 double s) { return e->at(s); },
+                             t0, p0, v0) {}
+
+IntegratedAcceleration::IntegratedAcceleration(std::function<double(double)> acceleration, double t0, double p0,
+                                               double v0)
+    : a_(std::move(acceleration)), t0_(t0), p0_(p0), v0_(v0), tc_(t0), pc_(p0), vc_(v0) {}
 
 TimeValue IntegratedAcceleration::eval(double t) const {
   if (t < tc_) { tc_ = t0_; pc_ = p0_; vc_ = v0_; }  // restart from the initial state
   const double a0 = tc_;
-  auto acc = [this](double s) { return a_.at(s); };
-  const double dv = integrate(acc, a0, t);
-  const double dp = integrate([&](double s) { return (t - s) * a_.at(s); }, a0, t);
+  const double dv = integrate(a_, a0, t);
+  const double dp = integrate([&](double s) { return (t - s) * a_(s); }, a0, t);
   pc_ = pc_ + vc_ * (t - a0) + dp;
   vc_ = vc_ + dv;
   tc_ = t;
-  return {pc_, vc_, a_.at(t)};
+  return {pc_, vc_, a_(t)};
 }
 
 }  // namespace slidebeam

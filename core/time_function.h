@@ -1,6 +1,7 @@
 // Functions of time with their first two derivatives, used for prescribed motion,
 // kinematic domain boundaries and load scaling.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -43,6 +44,23 @@ class LinearFunction final : public TimeFunction {
   double p0_, v_;
 };
 
+/// p(t) given by a C++ callable returning value, rate and acceleration (the C++ API's
+/// counterpart of ExpressionFunction with explicit derivatives).
+class CallableFunction final : public TimeFunction {
+ public:
+  explicit CallableFunction(std::function<TimeValue(double)> f) : f_(std::move(f)) {}
+  TimeValue eval(double t) const override { return f_(t); }
+
+ private:
+  std::function<TimeValue(double)> f_;
+};
+
+/// A time function from a callable, for the C++ API: timeFunction([](double t) {
+/// return TimeValue{p, v, a}; }).
+inline TimeFunctionPtr timeFunction(std::function<TimeValue(double)> f) {
+  return std::make_shared<CallableFunction>(std::move(f));
+}
+
 /// p(t) given as an expression of `t`. Derivatives come from explicit `velocity` and
 /// `acceleration` expressions when given, otherwise from 5-point central differences
 /// with step 1e-3·max(1,|t|) (4th order: exact to ~1e-10 for smooth motions; at a kink
@@ -67,10 +85,12 @@ class IntegratedAcceleration final : public TimeFunction {
  public:
   IntegratedAcceleration(const std::string& acceleration, const ParameterSet& params, double t0,
                          double p0, double v0);
+  /// The same for an acceleration given as a C++ callable a(t) [unit/s²].
+  IntegratedAcceleration(std::function<double(double)> acceleration, double t0, double p0, double v0);
   TimeValue eval(double t) const override;
 
  private:
-  Expression a_;
+  std::function<double(double)> a_;
   double t0_, p0_, v0_;
   mutable double tc_, pc_, vc_;  // cached state at the last evaluation time
 };

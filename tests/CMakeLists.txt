@@ -16,7 +16,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 file(GLOB INTEGRATION_SOURCES CONFIGURE_DEPENDS integration/test_*.cpp)
 add_executable(integration_tests ${INTEGRATION_SOURCES})
-target_link_libraries(integration_tests PRIVATE slidebeam_test_support GTest::gtest_main)
+target_link_libraries(integration_tests PRIVATE slidebeam_test_support slidebeam_examples GTest::gtest_main)
 slidebeam_target_options(integration_tests)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 900)
 
