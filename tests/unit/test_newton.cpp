@@ -1,0 +1,148 @@
+// NewtonSolver on problems with known solutions: quadratic convergence of full Newton,
+// modified Newton's reuse and refresh of the iteration matrix, and its failure record.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "solvers/newton.h"
+
+namespace slidebeam {
+namespace {
+
+// r(x) = A x + c (x_i³) − b with A tridiagonal (2, −1): a discretized nonlinear
+// string; records ‖x − x*‖ at every residual evaluation when x* is known.
+class CubicProblem final : public NonlinearProblem {
+ public:
+  CubicProblem(int n, double c, double bScale) : n_(n), c_(c), b_(Eigen::VectorXd::Constant(n, bScale)) {
+    J_.n = n;
+    for (int j = 0; j < n; ++j) {
+      J_.colPtr.push_back(static_cast<int>(J_.rowIdx.size()));
+      for (int i = std::max(0, j - 1); i <= std::min(n - 1, j + 1); ++i) J_.rowIdx.push_back(i);
+    }
+    J_.colPtr.push_back(static_cast<int>(J_.rowIdx.size()));
+    J_.values.assign(J_.rowIdx.size(), 0.0);
+  }
+  int size() const override { return n_; }
+  int numCoordinates() const override { return n_; }
+  void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
+    r.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      r[i] = 2 * x[i] + c_ * x[i] * x[i] * x[i] - b[i];
+      if (i > 0) r[i] -= x[i - 1];
+      if (i < n_ - 1) r[i] -= x[i + 1];
+    }
+    if (solution.size()) errors.push_back((x - solution).cwiseAbs().maxCoeff());
+  }
+  const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
+    for (int j = 0; j < n_; ++j)
+      for (int k = J_.colPtr[j]; k < J_.colPtr[j + 1]; ++k) J_.values[k] = J_.rowIdx[k] == j ? 2 + 3 * c_ * x[j] * x[j] : -1.0;
+    return J_;
+  }
+  Eigen::VectorXd solution;
+  std::vector<double> errors;
+  Eigen::VectorXd& b = b_;
+
+ private:
+  int n_;
+  double c_;
+  Eigen::VectorXd b_;
+  CscMatrix J_;
+};
+
+Eigen::VectorXd solveTightly(CubicProblem& p) {
+  NewtonOptions o;
+  o.modified = false;
+  o.rtol = o.atol = 1e-15;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.size());
+  s.solve(p, x);
+  return x;
+}
+
+TEST(Newton, FullNewtonConvergesQuadratically) {
+  CubicProblem ref(20, 5.0, 1.0);
+  const Eigen::VectorXd xs = solveTightly(ref);
+  CubicProblem p(20, 5.0, 1.0);
+  p.solution = xs;
+  NewtonOptions o;
+  o.modified = false;
+  o.rtol = o.atol = 1e-13;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
+  s.solve(p, x);
+  EXPECT_LT((x - xs).cwiseAbs().maxCoeff(), 1e-12);
+  // e_{k+1} ≤ C e_k² once in the basin: the ratio stays bounded while e falls below 1e-3.
+  int checked = 0;
+  for (std::size_t k = 0; k + 1 < p.errors.size(); ++k) {
+    const double e = p.errors[k], e1 = p.errors[k + 1];
+    if (e < 0.1 && e1 > 1e-14) {
+      EXPECT_LT(e1, 10.0 * e * e) << "iteration " << k;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 2);
+  EXPECT_EQ(s.stats().jacobians, s.stats().iterations);  // a fresh matrix every iteration
+}
+
+TEST(Newton, ModifiedNewtonReusesTheMatrixAcrossSolvesWhileItContracts) {
+  NewtonOptions o;  // modified, refreshRate 0.02
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  CubicProblem p(20, 1e-5, 0.01);  // x ≈ 0.5, 3c x² ≈ 1e-5: θ far below the refresh rate
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
+  s.solve(p, x);
+  EXPECT_EQ(s.stats().jacobians, 1);
+  p.b *= 1.001;  // the next "step": a nearby problem
+  s.solve(p, x);
+  EXPECT_EQ(s.stats().jacobians, 1) << "a matrix that contracts fast is kept";
+}
+
+TEST(Newton, ModifiedNewtonRefreshesForTheNextSolveOnceThetaExceedsTheRefreshRate) {
+  NewtonOptions o;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  CubicProblem p(20, 1e-3, 0.01);  // 3c x² ≈ 1e-3 against 2 − 2cos: θ ≈ 0.03 > 0.02
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
+  s.solve(p, x);
+  EXPECT_EQ(s.stats().jacobians, 1);
+  s.solve(p, x);
+  EXPECT_EQ(s.stats().jacobians, 2) << "θ > refreshRate: a fresh matrix for the next solve";
+}
+
+TEST(Newton, ModifiedNewtonRefreshesAStaleMatrixThatContractsSlowly) {
+  NewtonOptions o;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  CubicProblem p(5, 5.0, 0.002);  // x ≈ 0.01: θ ≈ 1e-3, the matrix is kept
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(5);
+  s.solve(p, x);
+  ASSERT_EQ(s.stats().jacobians, 1);
+  p.b *= 20.0;  // x ≈ 0.2, where 3c x² ≈ 0.5: the stale matrix contracts at θ > 0.2
+  s.solve(p, x);
+  // Refreshed once, at the current iterate. (The fresh matrix then contracts at θ ≈ 0.34
+  // and is kept to convergence: only stale matrices are refreshed within a solve.)
+  EXPECT_EQ(s.stats().jacobians, 2);
+  Eigen::VectorXd r;
+  p.residual(x, r);
+  EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Newton, FailureIsAConvergenceErrorWithItsRecord) {
+  NewtonOptions o;
+  o.modified = false;
+  o.maxIterations = 2;
+  o.rtol = o.atol = 1e-15;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  CubicProblem p(10, 5.0, 50.0);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
+  try {
+    s.solve(p, x);
+    FAIL() << "converged in 2 iterations";
+  } catch (const ConvergenceError& e) {
+    EXPECT_NE(std::string(e.why()).find("did not converge in 2 iterations"), std::string::npos) << e.why();
+    EXPECT_EQ(e.record().iterations, 2);
+    EXPECT_GT(e.record().residual, 0.0);
+    EXPECT_GE(e.record().worstIndex, 0);
+  }
+}
+
+}  // namespace
+}  // namespace slidebeam

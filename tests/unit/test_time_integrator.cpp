@@ -1,0 +1,123 @@
+// TimeIntegrator on the linear oscillator m ẍ + k x = 0 (a PointMass2D on two ground
+// springs, tests/extension/): second-order accuracy of the trapezoidal rule and of
+// generalized-α, the spectral radius at infinity equal to ρ∞, and the trapezoidal
+// rule's exact energy conservation on a linear system.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "elements/point_mass2d.h"
+#include "model/model.h"
+#include "solvers/time_integrator.h"
+#include "tests/extension/ground_spring.h"
+
+namespace slidebeam {
+namespace {
+
+using extension::GroundSpring;
+
+class OscillatorTest : public ::testing::Test {
+ protected:
+  // m = 1 kg, k = ω² on x and y; released from x = 1 m at rest.
+  void build(double omega) {
+    mass_ = &m_.add<PointMass2D>("m", 1.0, 1.0, 0.0);
+    m_.add<GroundSpring>("sx", mass_->coord(0), omega * omega, 0.0);
+    m_.add<GroundSpring>("sy", mass_->coord(1), omega * omega, 0.0);
+    m_.finalize();
+  }
+  // x after n steps of h; also the largest energy drift |E − E0|/E0.
+  double run(IntegratorOptions o, int n, double* drift = nullptr, std::vector<double>* history = nullptr) {
+    System& sys = m_.system();
+    TimeIntegrator ti(sys, o);
+    State s = sys.makeState(0.0);
+    ti.initialize(s);
+    const int ix = sys.dofs().index(mass_->coord(0));
+    auto energy = [&] {
+      const ElementEnergy e = sys.energy(s.eval());
+      return e.kinetic + e.strain;
+    };
+    const double e0 = energy();
+    double worst = 0;
+    for (int i = 0; i < n; ++i) {
+      ti.step(s);
+      if (history) history->push_back(s.z[ix]);
+      worst = std::max(worst, std::abs(energy() - e0) / e0);
+    }
+    if (drift) *drift = worst;
+    return s.z[ix];
+  }
+  static IntegratorOptions options(IntegratorOptions::Scheme scheme, double h, double rhoInf = 0.9) {
+    IntegratorOptions o;
+    o.scheme = scheme;
+    o.dt = h;
+    o.rhoInf = rhoInf;
+    o.newton.rtol = o.newton.atol = 1e-14;
+    return o;
+  }
+  Model m_;
+  PointMass2D* mass_ = nullptr;
+};
+
+TEST_F(OscillatorTest, BothSchemesAreSecondOrderAccurate) {
+  build(2 * M_PI);  // period 1 s
+  for (auto scheme : {IntegratorOptions::Scheme::Trapezoidal, IntegratorOptions::Scheme::GeneralizedAlpha}) {
+    double err[3];
+    for (int r = 0; r < 3; ++r) {
+      // To t = 1.25 s, where x = cos(2πt) crosses zero: the phase error shows at first
+      // order there (at a peak it would show squared, as h⁴).
+      const int n = 50 << r;
+      err[r] = std::abs(run(options(scheme, 1.25 / n), n) - std::cos(2 * M_PI * 1.25));
+    }
+    const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
+    EXPECT_NEAR(p1, 2.0, 0.1) << "scheme " << static_cast<int>(scheme);
+    EXPECT_NEAR(p2, 2.0, 0.05) << "scheme " << static_cast<int>(scheme);
+  }
+}
+
+// The spectral radius of one step's amplification matrix A (3×3 on a linear oscillator:
+// x, v and the pseudo-acceleration): x_n obeys the recurrence of A's characteristic
+// polynomial, x_{n+3} = c2 x_{n+2} + c1 x_{n+1} + c0 x_n, whose coefficients a least-squares
+// fit over the history recovers; the radius is the largest root's modulus.
+double spectralRadius(const std::vector<double>& x) {
+  const int rows = static_cast<int>(x.size()) - 3;
+  Eigen::MatrixXd M(rows, 3);
+  Eigen::VectorXd y(rows);
+  for (int n = 0; n < rows; ++n) {
+    M.row(n) << x[n + 2], x[n + 1], x[n];
+    y[n] = x[n + 3];
+  }
+  const Eigen::Vector3d c = M.colPivHouseholderQr().solve(y);
+  Eigen::Matrix3d companion;
+  companion << c[0], c[1], c[2], 1, 0, 0, 0, 1, 0;
+  return companion.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+TEST_F(OscillatorTest, GeneralizedAlphaDampsTheHighFrequencyLimitByRhoInf) {
+  // ωh = 1e7: the limit ωh → ∞ up to O(1/(ωh)²) = 1e-14 in A, which splits the triple
+  // root by its cube root, 2e-5 (at ωh = 1e4 the split is already 2e-3).
+  build(1e7);
+  for (double rho : {0.0, 0.3, 0.6, 0.9}) {
+    std::vector<double> x;
+    run(options(IntegratorOptions::Scheme::GeneralizedAlpha, 1.0, rho), 12, nullptr, &x);
+    // At the limit −ρ∞ is a triple root (Arnold & Brüls 2007; Chung & Hulbert's α_m, α_f),
+    // which the fit resolves to about ε^(1/3).
+    EXPECT_NEAR(spectralRadius(x), rho, 1e-4) << "rhoInf " << rho;
+  }
+  std::vector<double> x;
+  run(options(IntegratorOptions::Scheme::Trapezoidal, 1.0), 12, nullptr, &x);
+  EXPECT_NEAR(spectralRadius(x), 1.0, 1e-6) << "the trapezoidal rule does not damp";
+}
+
+TEST_F(OscillatorTest, TrapezoidalRuleConservesEnergyOnALinearSystem) {
+  build(2 * M_PI);
+  double drift = 0;
+  run(options(IntegratorOptions::Scheme::Trapezoidal, 0.05), 2000, &drift);
+  EXPECT_LT(drift, 1e-12);
+  run(options(IntegratorOptions::Scheme::GeneralizedAlpha, 0.05, 0.5), 200, &drift);
+  EXPECT_GT(drift, 1e-4) << "generalized-α with ρ∞ < 1 dissipates: the check can fail";
+}
+
+}  // namespace
+}  // namespace slidebeam
