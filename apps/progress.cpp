@@ -8,7 +8,10 @@
 namespace slidebeam {
 
 Progress::Progress(bool quiet, std::string label)
-    : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+    : quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) != 0),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()) {}
 
 void Progress::update(double fraction, double t) {
   if (quiet_) return;

@@ -9,8 +9,8 @@
 #include <memory>
 
 #include "apps/progress.h"
-#include "scene/standard_tags.h"
 #include "core/errors.h"
+#include "scene/standard_tags.h"
 
 namespace fs = std::filesystem;
 
@@ -20,10 +20,14 @@ namespace {
 std::string jsonString(const std::string& s) {
   std::string r = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') r += '\\', r += c;
-    else if (c == '\n') r += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) r += ' ';
-    else r += c;
+    if (c == '"' || c == '\\')
+      r += '\\', r += c;
+    else if (c == '\n')
+      r += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      r += ' ';
+    else
+      r += c;
   }
   return r + "\"";
 }
@@ -37,13 +41,14 @@ void writeStatus(const std::string& dir, const std::string& status, const std::s
   {
     std::ofstream f(tmp);
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
-                  "  \"jacobianUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n  \"solverSeconds\": %.6g,\n",
-                  t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings, wall, c.solverSeconds);
+    std::snprintf(
+        buf, sizeof buf,
+        "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
+        "  \"jacobianUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n  \"solverSeconds\": %.6g,\n",
+        t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings, wall, c.solverSeconds);
     f << "{\n  \"status\": " << jsonString(status) << ",\n  \"reason\": " << jsonString(reason) << ",\n"
-      << "  \"scene\": " << jsonString(scene) << ",\n" << buf << "  \"sensors\": " << jsonString(csv)
-      << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
+      << "  \"scene\": " << jsonString(scene) << ",\n"
+      << buf << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
   }
   fs::rename(tmp, path);
 }

@@ -24,7 +24,8 @@ void residual(benchmark::State& st, bool sliding) {
     beam.addResidual(e, r.data());
     benchmark::DoNotOptimize(r.data());
   }
-  st.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(st.iterations()) * 600, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(st.iterations()) * 600,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // The assembled iteration matrix (element AD tangents plus, for the sliding beam, its
@@ -38,7 +39,8 @@ void tangent(benchmark::State& st, bool sliding) {
     sys.jacobian(s.eval(), {1.0, 4e3, 1.6e7});
     benchmark::DoNotOptimize(sys.matrix().values.data());
   }
-  st.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(st.iterations()) * 600, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(st.iterations()) * 600,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_ResidualBeamGE2D(benchmark::State& st) { residual(st, false); }

@@ -16,7 +16,8 @@ struct Setup {
   std::unique_ptr<LinearSolver> lin = makeLinearSolver(LinearSolverKind::Klu);
   Eigen::VectorXd r;
   explicit Setup(int n)
-      : sc(load("models/paper/sliding_spaghetti_static.xml", {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}})),
+      : sc(load("models/paper/sliding_spaghetti_static.xml",
+                {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}})),
         s(sc.model.system().makeState()) {
     for (int i = 0; i < sc.model.system().dofs().nFree(); ++i) s.z[i] += 1e-4 * std::sin(0.37 * i);
     sc.model.system().jacobian(s.eval(), coeffs());
@@ -39,8 +40,8 @@ void BM_NewtonIterationFull(benchmark::State& st) {
   st.counters["unknowns"] = u.sc.model.system().nUnknowns();
   st.counters["nnz_A"] = static_cast<double>(u.sc.model.system().matrix().rowIdx.size());
   st.counters["nnz_LU"] = u.lin->factorSize().nnzL + u.lin->factorSize().nnzU;
-  st.counters["us_per_1000_elements"] =
-      benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["us_per_1000_elements"] = benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0,
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_NewtonIterationModified(benchmark::State& st) {
@@ -51,8 +52,8 @@ void BM_NewtonIterationModified(benchmark::State& st) {
     benchmark::DoNotOptimize(u.r.data());
   }
   st.counters["elements"] = static_cast<double>(st.range(0));
-  st.counters["us_per_1000_elements"] =
-      benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["us_per_1000_elements"] = benchmark::Counter(static_cast<double>(st.iterations()) * st.range(0) / 1000.0,
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {

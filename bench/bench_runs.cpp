@@ -45,7 +45,8 @@ void BM_SpaghettiDynamic(benchmark::State& st) {
     // correct runs may drift apart by up to ~8000 · 1e-10 · |x| ≈ 1e-6.
     if (std::abs(u1 - kTipU1) > 1e-6 || std::abs(u2 - kTipU2) > 1e-6) {
       char msg[160];
-      std::snprintf(msg, sizeof msg, "tip at t = 4 s moved: u1 %.12g (was %.12g), u2 %.12g (was %.12g)", u1, kTipU1, u2, kTipU2);
+      std::snprintf(msg, sizeof msg, "tip at t = 4 s moved: u1 %.12g (was %.12g), u2 %.12g (was %.12g)", u1, kTipU1, u2,
+                    kTipU2);
       st.SkipWithError(msg);
     }
   }
@@ -76,7 +77,8 @@ namespace {
 void BM_SpaghettiTimePerStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   for (auto _ : st) {
-    Scene sc = load("models/paper/sliding_spaghetti.xml", {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}});
+    Scene sc = load("models/paper/sliding_spaghetti.xml",
+                    {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}});
     State s = sc.model.system().makeState(sc.model.startTime());
     StaticSolver(sc.model.system(), StaticOptions{10}).solve(s);
     const auto& dyn = dynamic_cast<const DynamicAnalysis&>(*sc.model.analyses().at(1));
@@ -94,8 +96,15 @@ void BM_SpaghettiTimePerStep(benchmark::State& st) {
   }
   st.counters["elements"] = n;
 }
-BENCHMARK(BM_SpaghettiTimePerStep)->Arg(1200)->Arg(3000)->Arg(12000)->Arg(30000)->Arg(102000)
-    ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SpaghettiTimePerStep)
+    ->Arg(1200)
+    ->Arg(3000)
+    ->Arg(12000)
+    ->Arg(30000)
+    ->Arg(102000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace slidebeam::bench

@@ -50,7 +50,8 @@ void BoundaryReactionTerm::addJacobian(const Eval& e, const JacobianCoefficients
   if (c.k == 0.0) return;
   double loc[N], zero[N] = {0}, Je[N * N];
   gather(e, loc);
-  localJacobian<N>(loc, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) { kernel(q, e.t, r); }, Je);
+  localJacobian<N>(
+      loc, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) { kernel(q, e.t, r); }, Je);
   J.add(block_, Je);
 }
 

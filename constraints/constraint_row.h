@@ -23,18 +23,21 @@ void rowResidual(const Kernel& k, const int* idx, const Eval& e, double* r) {
 }
 
 template <int N, class Kernel>
-void rowJacobian(const Kernel& k, const int* idx, const Eval& e, const JacobianCoefficients& c,
-                 BlockId block, SparseAssembler& J) {
+void rowJacobian(const Kernel& k, const int* idx, const Eval& e, const JacobianCoefficients& c, BlockId block,
+                 SparseAssembler& J) {
   if (c.k == 0.0) return;
   double x[N], zero[N] = {0}, Je[N * N];
   for (int i = 0; i < N; ++i) x[i] = idx[i] >= 0 ? e.z[idx[i]] : 0.0;
-  localJacobian<N>(x, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) {
-    using S = std::remove_cv_t<std::remove_reference_t<decltype(q[0])>>;
-    S C, dC[N - 1];
-    k(q, e.t, C, dC);
-    for (int i = 0; i < N - 1; ++i) r[i] += q[N - 1] * dC[i];
-    r[N - 1] += C;
-  }, Je);
+  localJacobian<N>(
+      x, zero, zero, c,
+      [&](const auto* q, const auto*, const auto*, auto* r) {
+        using S = std::remove_cv_t<std::remove_reference_t<decltype(q[0])>>;
+        S C, dC[N - 1];
+        k(q, e.t, C, dC);
+        for (int i = 0; i < N - 1; ++i) r[i] += q[N - 1] * dC[i];
+        r[N - 1] += C;
+      },
+      Je);
   J.add(block, Je);
 }
 

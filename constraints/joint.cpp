@@ -48,8 +48,7 @@ struct Joint::Row {
 
 Joint::Joint(std::string name, Type type, MarkerSpec m1, MarkerSpec m2, double angleOffset, DofMap& dofs)
     : Component(std::move(name)), type_(type), m1_(std::move(m1)), m2_(std::move(m2)), a0_(angleOffset) {
-  if (m1_.onGround() && m2_.onGround())
-    throw InputError("joint '" + this->name() + "': both markers are on ground");
+  if (m1_.onGround() && m2_.onGround()) throw InputError("joint '" + this->name() + "': both markers are on ground");
   mult0_ = dofs.addMultipliers(rows(), this);
 }
 
@@ -90,8 +89,9 @@ void Joint::checkInitial(const Eval& e) const {
     const double v = violation(i, e);
     if (std::abs(v) > 1e-9) {
       std::ostringstream os;
-      os << "joint '" << name() << "' (" << m1_.label << " to " << m2_.label << ") is not satisfied at the start: "
-         << multiplierLabel(i) << " is off by " << v << "; place the markers (or set angleOffset) consistently";
+      os << "joint '" << name() << "' (" << m1_.label << " to " << m2_.label
+         << ") is not satisfied at the start: " << multiplierLabel(i) << " is off by " << v
+         << "; place the markers (or set angleOffset) consistently";
       throw InputError(os.str());
     }
   }
@@ -103,7 +103,6 @@ std::string Joint::rowName(int i) const {
 }
 
 std::string Joint::multiplierLabel(int i) const { return "joint '" + name() + "' " + rowName(i) + " multiplier"; }
-
 
 std::vector<std::string> Joint::reactionFields() const {
   std::vector<std::string> f;

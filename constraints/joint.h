@@ -5,8 +5,8 @@
 // with p, α the markers' global positions and angles, n1 = (−sin α1, cos α1), and α0 the
 // angle offset (default 0). The markers must satisfy the joint at the start (checked).
 #pragma once
-#include "core/marker.h"
 #include "core/component.h"
+#include "core/marker.h"
 
 namespace slidebeam {
 

@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "constraints/constraint_row.h"
-#include "output/drawing.h"
 #include "core/errors.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
@@ -79,7 +79,6 @@ void MovingSupport::draw(const Eval& e, Drawing& d) const {
   const int p2 = d.addPoint(ox - s * nx - s * tx, oy - s * ny - s * ty);
   d.addCell(Drawing::CellType::Polygon, {p0, p1, p2});
 }
-
 
 std::vector<std::string> MovingSupport::reactionFields() const {
   return {"lambda_axial", "lambda_transverse", "lambda_rotation"};

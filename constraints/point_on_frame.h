@@ -22,21 +22,19 @@ enum class FrameRowKind { Axial = 0, Transverse = 1, Rotation = 2 };
 struct PointOnFrame {
   /// Local layout: u1, u2, θ, X_{i+1}, X_i, body x, y, φ, λ.
   static constexpr int N = 9;
-  double w = 0;                    ///< X(ξ_j) weight of X_{i+1}
+  double w = 0;                                     ///< X(ξ_j) weight of X_{i+1}
   double ox = 0, oy = 0, cb = 1, sb = 0, beta = 0;  ///< beam frame
   std::array<int, N> idx{};
 
   /// Binds node `node` of `beam` (domain `domain`) with multiplier `mult` to `frame`.
-  static PointOnFrame make(const SlidingBeam2D& beam, int node, int domain, const FrameSpec& frame,
-                           int multIndex);
+  static PointOnFrame make(const SlidingBeam2D& beam, int node, int domain, const FrameSpec& frame, int multIndex);
 };
 
 namespace kernels {
 
 /// C and ∂C/∂x of one row; x = (u1, u2, θ, a, b, xb, yb, φb).
 template <class S>
-void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kind, const S* x, double t,
-                     S& C, S* dC) {
+void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kind, const S* x, double t, S& C, S* dC) {
   using std::cos;
   using std::sin;
   for (int i = 0; i < PointOnFrame::N - 1; ++i) dC[i] = 0.0 * x[0];

@@ -18,7 +18,6 @@ void PrescribedCoordinates::bind(const DofMap& dofs, SparseAssembler&) {
   for (const Item& it : items_) idx_.push_back(dofs.index(it.coord));
 }
 
-
 std::vector<std::string> PrescribedCoordinates::reactionFields() const { return {"reaction", "lambda"}; }
 
 std::vector<ReactionColumn> PrescribedCoordinates::reactionColumns(const std::vector<std::string>& fields) const {

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "constraints/constraint_row.h"
-#include "output/drawing.h"
 #include "core/errors.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
@@ -50,7 +50,8 @@ void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
 }
 
 void PrismaticGuide::addResidual(const Eval& e, double* r) const {
-  for (const auto& p : trans_) rowResidual<PointOnFrame::N>(PointOnFrameRow{p, frame_, FrameRowKind::Transverse}, p.idx.data(), e, r);
+  for (const auto& p : trans_)
+    rowResidual<PointOnFrame::N>(PointOnFrameRow{p, frame_, FrameRowKind::Transverse}, p.idx.data(), e, r);
   rowResidual<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial}, axial_.idx.data(), e, r);
   if (opt_.fixRotation)
     rowResidual<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation}, rot_.idx.data(), e, r);
@@ -97,7 +98,6 @@ void PrismaticGuide::draw(const Eval& e, Drawing& d) const {
     d.addCell(Drawing::CellType::Line, {a, b});
   }
 }
-
 
 std::vector<std::string> PrismaticGuide::reactionFields() const {
   return {"lambda_axial", "lambda_opening", "normal_force", "opening_term"};

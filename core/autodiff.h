@@ -17,8 +17,8 @@ using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 /// Computes the column-major N×N block `J` of kernel `f`, which must be callable as
 /// f(const S* q, const S* qd, const S* qdd, S* r) for S = double and S = AD<N>.
 template <int N, class F>
-void localJacobian(const double* q, const double* qd, const double* qdd,
-                   const JacobianCoefficients& c, F&& f, double* J) {
+void localJacobian(const double* q, const double* qd, const double* qdd, const JacobianCoefficients& c, F&& f,
+                   double* J) {
   using S = AD<N>;
   S aq[N], aqd[N], aqdd[N], ar[N];
   for (int j = 0; j < N; ++j) {
@@ -35,6 +35,8 @@ void localJacobian(const double* q, const double* qd, const double* qdd,
 /// Value of a scalar that may be an AD type.
 inline double valueOf(double x) { return x; }
 template <class D>
-double valueOf(const Eigen::AutoDiffScalar<D>& x) { return x.value(); }
+double valueOf(const Eigen::AutoDiffScalar<D>& x) {
+  return x.value();
+}
 
 }  // namespace slidebeam

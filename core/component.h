@@ -87,8 +87,12 @@ class Component : public CoordinateOwner {
   /// available at this state (written as an empty cell).
   virtual double reaction(int id, const Eval& e, const double* residual) const;
 
-  std::string coordinateLabel(int i) const override { return typeName() + " '" + name_ + "' coordinate " + std::to_string(i); }
-  std::string multiplierLabel(int i) const override { return typeName() + " '" + name_ + "' multiplier " + std::to_string(i); }
+  std::string coordinateLabel(int i) const override {
+    return typeName() + " '" + name_ + "' coordinate " + std::to_string(i);
+  }
+  std::string multiplierLabel(int i) const override {
+    return typeName() + " '" + name_ + "' multiplier " + std::to_string(i);
+  }
 
  private:
   std::string name_;

@@ -25,8 +25,8 @@ void DofMap::drive(CoordId c, TimeFunctionPtr f, const std::string& by) {
   require(f != nullptr, "DofMap::drive: null function");
   Coord& co = coords_.at(c);
   if (co.driver)
-    throw InputError(by + ": coordinate " + co.owner->coordinateLabel(co.local) +
-                     " is already prescribed by " + co.drivenBy);
+    throw InputError(by + ": coordinate " + co.owner->coordinateLabel(co.local) + " is already prescribed by " +
+                     co.drivenBy);
   co.driver = std::move(f);
   co.drivenBy = by;
 }

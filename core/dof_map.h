@@ -85,7 +85,8 @@ class DofMap {
   std::vector<Mult> mults_;
   std::vector<Driven> drivenList_;
   std::vector<int> owner_of_index_;
-  std::map<const CoordinateOwner*, int> ownedCount_;  // local numbering continues across calls  // unified index -> coord id (>=0) or -(mult id)-1
+  std::map<const CoordinateOwner*, int>
+      ownedCount_;  // local numbering continues across calls  // unified index -> coord id (>=0) or -(mult id)-1
   int nFree_ = 0, nDriven_ = 0;
   bool finalized_ = false;
 };

@@ -7,11 +7,11 @@ namespace slidebeam {
 /// Where and when to evaluate. The three vectors use the unified layout of DofMap
 /// (free Q, λ, driven Q); velocities and accelerations are meaningless for λ entries.
 struct Eval {
-  double t = 0;              ///< time [s]
+  double t = 0;                 ///< time [s]
   const double* z = nullptr;    ///< coordinates and multipliers
   const double* zd = nullptr;   ///< coordinate rates
   const double* zdd = nullptr;  ///< coordinate accelerations
-  double loadFactor = 1.0;   ///< scale on applied loads (static load stepping)
+  double loadFactor = 1.0;      ///< scale on applied loads (static load stepping)
 };
 
 /// Coefficients of the iteration matrix J = k ∂r/∂z + d ∂r/∂ż + m ∂r/∂z̈ that a time

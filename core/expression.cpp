@@ -62,9 +62,10 @@ double ParameterSet::get(const std::string& name) const {
   return it->second;
 }
 
-Expression::Expression(const std::string& text, const ParameterSet& params,
-                       const std::vector<std::string>& variables)
-    : text_(text), parser_(std::make_unique<mu::Parser>()), vars_(variables.size(), 0.0),
+Expression::Expression(const std::string& text, const ParameterSet& params, const std::vector<std::string>& variables)
+    : text_(text),
+      parser_(std::make_unique<mu::Parser>()),
+      vars_(variables.size(), 0.0),
       uses_(variables.size(), false) {
   try {
     defineCommon(*parser_);
@@ -115,8 +116,7 @@ double Expression::at(double v) const {
   }
   // A value of the variable where the function is not defined: the expression itself
   // was checked when it was read, so this is a failure of the run at that value.
-  if (!std::isfinite(r))
-    throw NumericalError("expression '" + text_ + "' is not finite at " + std::to_string(v));
+  if (!std::isfinite(r)) throw NumericalError("expression '" + text_ + "' is not finite at " + std::to_string(v));
   return r;
 }
 
@@ -143,7 +143,10 @@ std::string nearestName(const std::string& name, const std::vector<std::string>&
         cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
       std::swap(prev, cur);
     }
-    if (prev[b.size()] < bestD) { bestD = prev[b.size()]; best = c; }
+    if (prev[b.size()] < bestD) {
+      bestD = prev[b.size()];
+      best = c;
+    }
   }
   // Accept suggestions within a third of the length (at least 2 edits).
   const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);

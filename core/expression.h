@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace mu { class Parser; }
+namespace mu {
+class Parser;
+}
 
 namespace slidebeam {
 
@@ -29,8 +31,7 @@ class ParameterSet {
 /// names that are neither parameters nor variables. Not thread-safe: one instance per user.
 class Expression {
  public:
-  Expression(const std::string& text, const ParameterSet& params,
-             const std::vector<std::string>& variables = {});
+  Expression(const std::string& text, const ParameterSet& params, const std::vector<std::string>& variables = {});
   ~Expression();
   Expression(const Expression&) = delete;
   Expression& operator=(const Expression&) = delete;

@@ -26,11 +26,11 @@ namespace slidebeam {
 
 /// A host's attachment point: p = c + G q, α = α0 + g·q in the global frame [m, rad].
 struct Attachment {
-  std::array<CoordId, 5> coords{-1, -1, -1, -1, -1};  ///< local coordinates q (-1: unused)
-  double c[2] = {0, 0};                               ///< position at q = 0 [m]
+  std::array<CoordId, 5> coords{-1, -1, -1, -1, -1};    ///< local coordinates q (-1: unused)
+  double c[2] = {0, 0};                                 ///< position at q = 0 [m]
   double G[2][5] = {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};  ///< ∂p/∂q
-  double a0 = 0;                                      ///< angle at q = 0 [rad]
-  double g[5] = {0, 0, 0, 0, 0};                      ///< ∂α/∂q
+  double a0 = 0;                                        ///< angle at q = 0 [rad]
+  double g[5] = {0, 0, 0, 0, 0};                        ///< ∂α/∂q
   /// Coordinates that must be driven (eliminated) for a marker to be valid here, with
   /// the reason given when one is not (a sliding-beam node whose material point is an
   /// unknown: the force would act on sliding material, docs/theory.md §T-5.3).
@@ -49,9 +49,9 @@ class Attachable {
 };
 
 struct MarkerSpec {
-  Attachment host;                ///< ground when host.coords are all -1
-  double lx = 0, ly = 0, la = 0;  ///< offset [m] and angle [rad] in the host frame
-  TimeFunctionPtr gx, gy;         ///< ground markers: motion added to (lx, ly)
+  Attachment host;                             ///< ground when host.coords are all -1
+  double lx = 0, ly = 0, la = 0;               ///< offset [m] and angle [rad] in the host frame
+  TimeFunctionPtr gx, gy;                      ///< ground markers: motion added to (lx, ly)
   std::array<int, 5> idx{-1, -1, -1, -1, -1};  ///< unified indices (after resolve)
   std::string label;                           ///< for messages
 

@@ -64,7 +64,10 @@ void SparseAssembler::finalize() {
     for (int c = 0; c < nb; ++c)
       for (int r = 0; r < nb; ++r) {
         const int i = idx[r], j = idx[c];
-        if (i < 0 || j < 0 || i >= n_ || j >= n_ || !inShape(k, r, c)) { slots_.push_back(-1); continue; }
+        if (i < 0 || j < 0 || i >= n_ || j >= n_ || !inShape(k, r, c)) {
+          slots_.push_back(-1);
+          continue;
+        }
         auto beg = A_.rowIdx.begin() + A_.colPtr[j], end = A_.rowIdx.begin() + A_.colPtr[j + 1];
         slots_.push_back(static_cast<int>(std::lower_bound(beg, end, i) - A_.rowIdx.begin()));
       }

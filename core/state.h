@@ -8,10 +8,11 @@
 namespace slidebeam {
 
 struct State {
-  double t = 0;           ///< time [s]
+  double t = 0;  ///< time [s]
   Eigen::VectorXd z, zd, zdd;
 
-  explicit State(int n = 0) : z(Eigen::VectorXd::Zero(n)), zd(Eigen::VectorXd::Zero(n)), zdd(Eigen::VectorXd::Zero(n)) {}
+  explicit State(int n = 0)
+      : z(Eigen::VectorXd::Zero(n)), zd(Eigen::VectorXd::Zero(n)), zdd(Eigen::VectorXd::Zero(n)) {}
   Eval eval(double loadFactor = 1.0) const { return {t, z.data(), zd.data(), zdd.data(), loadFactor}; }
 };
 

@@ -11,8 +11,7 @@ ExpressionFunction::ExpressionFunction(const std::string& position, const Parame
                                        const std::string& velocity, const std::string& acceleration)
     : p_(position, params, {"t"}) {
   if (!velocity.empty()) v_ = std::make_unique<Expression>(velocity, params, std::vector<std::string>{"t"});
-  if (!acceleration.empty())
-    a_ = std::make_unique<Expression>(acceleration, params, std::vector<std::string>{"t"});
+  if (!acceleration.empty()) a_ = std::make_unique<Expression>(acceleration, params, std::vector<std::string>{"t"});
 }
 
 TimeValue ExpressionFunction::eval(double t) const {
@@ -35,10 +34,11 @@ namespace {
 
 // Adaptive Simpson on [a,b] for a smooth-by-pieces integrand; tolerance absolute. The
 // evaluation budget guards against integrands that oscillate faster than any step.
-double simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm,
-               double fb, double whole, double tol, int depth, long& budget) {
+double simpson(const std::function<double(double)>& f, double a, double b, double fa, double fm, double fb,
+               double whole, double tol, int depth, long& budget) {
   if ((budget -= 2) < 0)
-    throw NumericalError("the acceleration varies too fast to be integrated (more than 200000 evaluations in one step)");
+    throw NumericalError(
+        "the acceleration varies too fast to be integrated (more than 200000 evaluations in one step)");
   const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
   const double flm = f(lm), frm = f(rm);
   const double left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
@@ -58,9 +58,8 @@ double integrate(const std::function<double(double)>& f, double a, double b) {
 
 }  // namespace
 
-IntegratedAcceleration::IntegratedAcceleration(const std::string& acceleration,
-                                               const ParameterSet& params, double t0, double p0,
-                                               double v0)
+IntegratedAcceleration::IntegratedAcceleration(const std::string& acceleration, const ParameterSet& params, double t0,
+                                               double p0, double v0)
     : IntegratedAcceleration([e = std::make_shared<Expression>(acceleration, params, std::vector<std::string>{"t"})](
                                  double s) { return e->at(s); },
                              t0, p0, v0) {}
@@ -70,7 +69,11 @@ IntegratedAcceleration::IntegratedAcceleration(std::function<double(double)> acc
     : a_(std::move(acceleration)), t0_(t0), p0_(p0), v0_(v0), tc_(t0), pc_(p0), vc_(v0) {}
 
 TimeValue IntegratedAcceleration::eval(double t) const {
-  if (t < tc_) { tc_ = t0_; pc_ = p0_; vc_ = v0_; }  // restart from the initial state
+  if (t < tc_) {
+    tc_ = t0_;
+    pc_ = p0_;
+    vc_ = v0_;
+  }  // restart from the initial state
   const double a0 = tc_;
   const double dv = integrate(a_, a0, t);
   const double dp = integrate([&](double s) { return (t - s) * a_(s); }, a0, t);

@@ -68,8 +68,8 @@ inline TimeFunctionPtr timeFunction(std::function<TimeValue(double)> f) {
 /// explicitly for non-smooth motions).
 class ExpressionFunction final : public TimeFunction {
  public:
-  ExpressionFunction(const std::string& position, const ParameterSet& params,
-                     const std::string& velocity = "", const std::string& acceleration = "");
+  ExpressionFunction(const std::string& position, const ParameterSet& params, const std::string& velocity = "",
+                     const std::string& acceleration = "");
   TimeValue eval(double t) const override;
 
  private:
@@ -83,8 +83,7 @@ class ExpressionFunction final : public TimeFunction {
 /// (tolerance 1e-13), so a piecewise-polynomial acceleration is integrated to round-off.
 class IntegratedAcceleration final : public TimeFunction {
  public:
-  IntegratedAcceleration(const std::string& acceleration, const ParameterSet& params, double t0,
-                         double p0, double v0);
+  IntegratedAcceleration(const std::string& acceleration, const ParameterSet& params, double t0, double p0, double v0);
   /// The same for an acceleration given as a C++ callable a(t) [unit/s²].
   IntegratedAcceleration(std::function<double(double)> acceleration, double t0, double p0, double v0);
   TimeValue eval(double t) const override;

@@ -6,15 +6,14 @@
 #include <cmath>
 #include <sstream>
 
-#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
 #include "elements/beam_kernels.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
-Beam2D::Beam2D(std::string name, const BeamSection& section)
-    : Component(std::move(name)), section_(section) {}
+Beam2D::Beam2D(std::string name, const BeamSection& section) : Component(std::move(name)), section_(section) {}
 
 void Beam2D::createNodes(DofMap& dofs, const std::vector<double>& xi) {
   require(nodes_.empty(), "Beam2D::createNodes called twice");
@@ -33,16 +32,14 @@ void Beam2D::bindNodes(const DofMap& dofs) {
 
 int Beam2D::nodeAt(double xi) const {
   const double tol = 1e-9 * std::max(1.0, xiEnd() - xiBegin());
-  auto it = std::lower_bound(nodes_.begin(), nodes_.end(), xi - tol,
-                             [](const Node& n, double x) { return n.xi < x; });
+  auto it = std::lower_bound(nodes_.begin(), nodes_.end(), xi - tol, [](const Node& n, double x) { return n.xi < x; });
   if (it != nodes_.end() && std::abs(it->xi - xi) <= tol) return static_cast<int>(it - nodes_.begin());
   return -1;
 }
 
 int Beam2D::elementAt(double xi) const {
   require(xi >= xiBegin() - 1e-12 && xi <= xiEnd() + 1e-12, "Beam2D::elementAt: xi outside the beam");
-  auto it = std::upper_bound(nodes_.begin(), nodes_.end(), xi,
-                             [](double x, const Node& n) { return x < n.xi; });
+  auto it = std::upper_bound(nodes_.begin(), nodes_.end(), xi, [](double x, const Node& n) { return x < n.xi; });
   int n = static_cast<int>(it - nodes_.begin()) - 1;  // last node with ξ_n <= xi
   n = std::clamp(n, 0, numNodes() - 2);
   // Nodes and elements are both ordered along ξ, so element n joins nodes n and n+1.
@@ -76,8 +73,7 @@ std::array<double, 3> Beam2D::sectionForces(int e, const Eval& ev) const {
   double q[6], out[3];
   gather(e, ev.z, q);
   const double beta = elementAngle(e);
-  kernels::sectionForces(section_, elements_[e].h, beta, std::cos(beta), std::sin(beta), q,
-                         jacobianOf(e, ev), out);
+  kernels::sectionForces(section_, elements_[e].h, beta, std::cos(beta), std::sin(beta), q, jacobianOf(e, ev), out);
   return {out[0], out[1], out[2]};
 }
 
@@ -183,8 +179,8 @@ void Beam2D::draw(const Eval& e, Drawing& d) const {
 std::unique_ptr<Component> Beam2D::weight(const std::string& name, std::array<double, 2> g,
                                           std::shared_ptr<const TimeFunction> scale) const {
   const double m = section_.rhoA;
-  return std::make_unique<DistributedLoad>(name, *this, 0, numElements() - 1, std::array<double, 3>{m * g[0], m * g[1], 0.0},
-                                           scale);
+  return std::make_unique<DistributedLoad>(name, *this, 0, numElements() - 1,
+                                           std::array<double, 3>{m * g[0], m * g[1], 0.0}, scale);
 }
 
 }  // namespace slidebeam

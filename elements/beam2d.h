@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/component.h"
-#include "core/marker.h"
 #include "core/expression.h"
+#include "core/marker.h"
 #include "elements/beam_section.h"
 
 namespace slidebeam {
@@ -74,8 +74,7 @@ class Beam2D : public Component, public Attachable {
 
   /// Initial value (and rate) of component `comp` (0 u1, 1 u2, 2 θ) as expressions of ξ
   /// (variable `xi`), on domain `domain` or all domains (-1). Later calls override.
-  void addInitialField(int domain, int comp, std::shared_ptr<Expression> value,
-                       std::shared_ptr<Expression> rate);
+  void addInitialField(int domain, int comp, std::shared_ptr<Expression> value, std::shared_ptr<Expression> rate);
   void initialize(State& s) const override;
   /// Linear and angular momentum of the material, ∫ ρA ṙ dX and ∫ (r × ρA ṙ + ρI θ̇) dX,
   /// by 2-point Gauss (exact for linear elements).
@@ -94,7 +93,10 @@ class Beam2D : public Component, public Attachable {
   void gather(int e, const double* v, double* out) const {
     const int* ia = &nodeIdx_[3 * elements_[e].a];
     const int* ib = &nodeIdx_[3 * elements_[e].b];
-    for (int c = 0; c < 3; ++c) { out[c] = v[ia[c]]; out[3 + c] = v[ib[c]]; }
+    for (int c = 0; c < 3; ++c) {
+      out[c] = v[ia[c]];
+      out[3 + c] = v[ib[c]];
+    }
   }
   /// Velocity (u̇1, u̇2, θ̇) of the material at local position s ∈ [0, 1] of element e
   /// (beam frame), and dX/dξ of the element. Material elements: interpolated rates.

@@ -3,14 +3,14 @@
 #include <cmath>
 
 #include "core/autodiff.h"
-#include "core/parallel.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "elements/beam_kernels.h"
 
 namespace slidebeam {
 
-BeamGE2D::BeamGE2D(std::string name, const BeamSection& section,
-                   const std::vector<std::array<double, 2>>& points, DofMap& dofs)
+BeamGE2D::BeamGE2D(std::string name, const BeamSection& section, const std::vector<std::array<double, 2>>& points,
+                   DofMap& dofs)
     : Beam2D(std::move(name), section), ref_(points) {
   if (points.size() < 2) throw InputError("beam '" + this->name() + "': needs at least two nodes");
   irho_[0] = irho_[1] = section.rhoA;
@@ -19,8 +19,9 @@ BeamGE2D::BeamGE2D(std::string name, const BeamSection& section,
   for (std::size_t i = 1; i < points.size(); ++i) {
     const double dx = points[i][0] - points[i - 1][0], dy = points[i][1] - points[i - 1][1];
     const double h = std::hypot(dx, dy);
-    if (!(h > 0)) throw InputError("beam '" + this->name() + "': nodes " + std::to_string(i - 1) + " and " +
-                                   std::to_string(i) + " coincide");
+    if (!(h > 0))
+      throw InputError("beam '" + this->name() + "': nodes " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                       " coincide");
     xi.push_back(xi.back() + h);
     beta_.push_back(std::atan2(dy, dx));
     cb_.push_back(dx / h);
@@ -73,33 +74,42 @@ void BeamGE2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
 }
 
 void BeamGE2D::addResidual(const Eval& ev, double* r) const {
-  forEachElement(numElements(), 6, buffer_, [&](int e, double* re) {
-    double q[6], qdd[6];
-    gather(e, ev.z, q);
-    gather(e, ev.zdd, qdd);
-    for (int i = 0; i < 6; ++i) re[i] = 0.0;
-    kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
-  }, [&](int e, const double* re) {
-    const int* ia = &nodeIdx_[3 * elements_[e].a];
-    const int* ib = &nodeIdx_[3 * elements_[e].b];
-    for (int c = 0; c < 3; ++c) {
-      r[ia[c]] += re[c];
-      r[ib[c]] += re[3 + c];
-    }
-  });
+  forEachElement(
+      numElements(), 6, buffer_,
+      [&](int e, double* re) {
+        double q[6], qdd[6];
+        gather(e, ev.z, q);
+        gather(e, ev.zdd, qdd);
+        for (int i = 0; i < 6; ++i) re[i] = 0.0;
+        kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
+      },
+      [&](int e, const double* re) {
+        const int* ia = &nodeIdx_[3 * elements_[e].a];
+        const int* ib = &nodeIdx_[3 * elements_[e].b];
+        for (int c = 0; c < 3; ++c) {
+          r[ia[c]] += re[c];
+          r[ib[c]] += re[3 + c];
+        }
+      });
 }
 
 void BeamGE2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {
-  forEachElement(numElements(), 36, buffer_, [&](int e, double* Je) {
-    double q[6], qd[6], qdd[6];
-    gather(e, ev.z, q);
-    gather(e, ev.zd, qd);
-    gather(e, ev.zdd, qdd);
-    const double h = elements_[e].h, beta = beta_[e], cb = cb_[e], sb = sb_[e];
-    localJacobian<6>(q, qd, qdd, c, [&](const auto* x, const auto*, const auto* xdd, auto* r) {
-      kernels::geResidual(section_, h, beta, cb, sb, irho_, x, xdd, r);
-    }, Je);
-  }, [&](int e, const double* Je) { J.add(blocks_[e], Je); });
+  forEachElement(
+      numElements(), 36, buffer_,
+      [&](int e, double* Je) {
+        double q[6], qd[6], qdd[6];
+        gather(e, ev.z, q);
+        gather(e, ev.zd, qd);
+        gather(e, ev.zdd, qdd);
+        const double h = elements_[e].h, beta = beta_[e], cb = cb_[e], sb = sb_[e];
+        localJacobian<6>(
+            q, qd, qdd, c,
+            [&](const auto* x, const auto*, const auto* xdd, auto* r) {
+              kernels::geResidual(section_, h, beta, cb, sb, irho_, x, xdd, r);
+            },
+            Je);
+      },
+      [&](int e, const double* Je) { J.add(blocks_[e], Je); });
 }
 
 ElementEnergy BeamGE2D::energy(const Eval& ev) const {

@@ -13,13 +13,13 @@ class BeamGE2D final : public Beam2D {
  public:
   /// `points`: reference node positions [m] (at least two, no coincident neighbours;
   /// InputError otherwise). ξ is the arc length along the polygon.
-  BeamGE2D(std::string name, const BeamSection& section,
-           const std::vector<std::array<double, 2>>& points, DofMap& dofs);
+  BeamGE2D(std::string name, const BeamSection& section, const std::vector<std::array<double, 2>>& points,
+           DofMap& dofs);
 
   /// Node positions of a straight (sweep = 0) or circular-arc mesh of n elements from
   /// `start` to `end`; the arc subtends `sweep` [rad], counter-clockwise if positive.
-  static std::vector<std::array<double, 2>> mesh(std::array<double, 2> start, std::array<double, 2> end,
-                                                 int n, double sweep);
+  static std::vector<std::array<double, 2>> mesh(std::array<double, 2> start, std::array<double, 2> end, int n,
+                                                 double sweep);
 
   std::string typeName() const override { return "beam"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
@@ -48,8 +48,8 @@ namespace kernels {
 /// Residual of one BeamGE2D element: consistent mass (exact 2-point Gauss) times
 /// accelerations plus internal forces; q = (u1, u2, θ) at nodes a and b.
 template <class S>
-void geResidual(const BeamSection& p, double h, double beta, double cb, double sb, const double* irho,
-                const S* q, const S* qdd, S* r) {
+void geResidual(const BeamSection& p, double h, double beta, double cb, double sb, const double* irho, const S* q,
+                const S* qdd, S* r) {
   const double m[4] = {h / 3.0, h / 6.0, h / 6.0, h / 3.0};
   kronAdd(m, irho, 1.0, qdd, r);
   S f[6], W, lW;

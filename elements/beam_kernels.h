@@ -22,8 +22,8 @@ inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta
                                  const S& J, const S& hl, S* f, S& W, S& lW);
 
 template <class S>
-void internalForces(const BeamSection& p, double h, double beta, double cb, double sb, const S* q,
-                    const S& J, S* f, S& W, S& lW) {
+void internalForces(const BeamSection& p, double h, double beta, double cb, double sb, const S* q, const S& J, S* f,
+                    S& W, S& lW) {
   internalForcesScaled(p, 1.0 / h, beta, cb, sb, q, J, S(h / J), f, W, lW);
 }
 
@@ -57,8 +57,8 @@ inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta
 
 /// Section forces (N, Q, M) at the element midpoint, for output.
 template <class S>
-void sectionForces(const BeamSection& p, double h, double beta, double cb, double sb, const S* q,
-                   const S& J, S out[3]) {
+void sectionForces(const BeamSection& p, double h, double beta, double cb, double sb, const S* q, const S& J,
+                   S out[3]) {
   using std::cos;
   using std::sin;
   const S g0 = J * (q[3] - q[0]) / h, g1 = J * (q[4] - q[1]) / h;

@@ -43,8 +43,7 @@ void beamPointKinematics(const BeamPoint& P, const S* loc, S* U, S* dU, S* dXd) 
     JL = P.stL.l0 / (loc[12] - loc[13]);
     JR = P.stR.l0 / (loc[14] - loc[15]);
   }
-  for (int c = 0; c < 3; ++c)
-    dU[c] = 0.5 * (JL * (loc[3 + c] - loc[c]) / P.hL + JR * (loc[9 + c] - loc[6 + c]) / P.hR);
+  for (int c = 0; c < 3; ++c) dU[c] = 0.5 * (JL * (loc[3 + c] - loc[c]) / P.hL + JR * (loc[9 + c] - loc[6 + c]) / P.hR);
   const double wa = (P.xi - P.stL.xiStart) / P.stL.l0;  // X(ξ) = X_i + wa (X_{i+1} − X_i)
   dXd[0] = 0.0 * loc[0] + wa;
   dXd[1] = 0.0 * loc[0] + (1.0 - wa);

@@ -19,10 +19,8 @@ std::vector<std::string> BeamSensor::validFields(Where w) {
 double BeamSensor::locate(const Eval& e) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   switch (where_) {
-    case Where::Xi:
-      return value_;
-    case Where::Boundary:
-      return static_cast<const SlidingBeam2D&>(beam_).boundaryXi(static_cast<int>(value_));
+    case Where::Xi: return value_;
+    case Where::Boundary: return static_cast<const SlidingBeam2D&>(beam_).boundaryXi(static_cast<int>(value_));
     case Where::Axial:
     case Where::Material: {
       // s(ξ) = X(ξ) + u1(ξ) − x (axial) or X(ξ) − X0 (material) is linear in each element.
@@ -44,8 +42,7 @@ double BeamSensor::locate(const Eval& e) const {
       }
       return nan;
     }
-    case Where::Domain:
-      return nan;
+    case Where::Domain: return nan;
   }
   return nan;
 }
@@ -72,12 +69,18 @@ void BeamSensor::evaluate(const SensorContext& c, std::vector<double>& out) cons
   if (where_ == Where::Boundary)
     X = e.z[static_cast<const SlidingBeam2D&>(beam_).boundaryIndex(static_cast<int>(value_))];
   for (const auto& n : fields_) {
-    if (n == "u1") out.push_back(f.u1);
-    else if (n == "u2") out.push_back(f.u2);
-    else if (n == "theta") out.push_back(f.theta);
-    else if (n == "X") out.push_back(X);
-    else if (n == "x") out.push_back(f.x);
-    else if (n == "y") out.push_back(f.y);
+    if (n == "u1")
+      out.push_back(f.u1);
+    else if (n == "u2")
+      out.push_back(f.u2);
+    else if (n == "theta")
+      out.push_back(f.theta);
+    else if (n == "X")
+      out.push_back(X);
+    else if (n == "x")
+      out.push_back(f.x);
+    else if (n == "y")
+      out.push_back(f.y);
   }
 }
 

@@ -2,8 +2,8 @@
 // boundary, at the material point currently at an axial position (a spatially fixed
 // section), or of a given material point; and domain lengths.
 #pragma once
-#include "output/sensor.h"
 #include "elements/beam2d.h"
+#include "output/sensor.h"
 
 namespace slidebeam {
 

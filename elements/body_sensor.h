@@ -1,7 +1,7 @@
 // Sensors of rigid bodies (pose and rates) and of the whole model's momentum.
 #pragma once
-#include "output/sensor.h"
 #include "elements/rigid_body2d.h"
+#include "output/sensor.h"
 
 namespace slidebeam {
 

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
@@ -50,9 +50,7 @@ void PointMass2D::draw(const Eval& e, Drawing& d) const {
   d.addCell(Drawing::CellType::Vertex, {p});
 }
 
-std::string PointMass2D::coordinateLabel(int i) const {
-  return "pointMass '" + name() + "' " + (i == 0 ? "x" : "y");
-}
+std::string PointMass2D::coordinateLabel(int i) const { return "pointMass '" + name() + "' " + (i == 0 ? "x" : "y"); }
 
 std::unique_ptr<Component> PointMass2D::weight(const std::string& name, std::array<double, 2> g,
                                                std::shared_ptr<const TimeFunction> scale) const {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
@@ -60,7 +60,8 @@ void RigidBody2D::draw(const Eval& e, Drawing& d) const {
     const double a = shape_.w / 2, b = shape_.h / 2;
     local = {{-a, -b}, {a, -b}, {a, b}, {-a, b}};
   } else if (shape_.kind == Shape::Kind::Circle) {
-    for (int k = 0; k < 24; ++k) local.push_back({shape_.r * std::cos(k * M_PI / 12), shape_.r * std::sin(k * M_PI / 12)});
+    for (int k = 0; k < 24; ++k)
+      local.push_back({shape_.r * std::cos(k * M_PI / 12), shape_.r * std::sin(k * M_PI / 12)});
   } else {
     local = shape_.points;
   }

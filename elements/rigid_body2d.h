@@ -14,7 +14,7 @@ class RigidBody2D final : public Component, public Attachable {
  public:
   struct Shape {
     enum class Kind { Box, Circle, Polygon } kind = Kind::Box;
-    double w = 0.2, h = 0.2, r = 0.1;         ///< box width/height, circle radius [m]
+    double w = 0.2, h = 0.2, r = 0.1;           ///< box width/height, circle radius [m]
     std::vector<std::array<double, 2>> points;  ///< polygon vertices in the body frame [m]
   };
   /// Throws InputError unless m > 0 and J > 0.

@@ -4,16 +4,15 @@
 #include <sstream>
 
 #include "core/autodiff.h"
-#include "core/parallel.h"
-#include "output/drawing.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "core/state.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
-SlidingBeam2D::SlidingBeam2D(std::string name, const BeamSection& section,
-                             const std::vector<DomainSpec>& specs, std::optional<double> endX0,
-                             double originX, double originY, double angle, DofMap& dofs)
+SlidingBeam2D::SlidingBeam2D(std::string name, const BeamSection& section, const std::vector<DomainSpec>& specs,
+                             std::optional<double> endX0, double originX, double originY, double angle, DofMap& dofs)
     : Beam2D(std::move(name), section), ox_(originX), oy_(originY), cb_(std::cos(angle)), sb_(std::sin(angle)) {
   const std::string who = "slidingBeam '" + this->name() + "'";
   if (specs.empty()) throw InputError(who + ": needs at least one domain");
@@ -39,8 +38,8 @@ SlidingBeam2D::SlidingBeam2D(std::string name, const BeamSection& section,
   X0_.push_back(endX0 ? *endX0 : x);
   for (std::size_t k = 1; k < X0_.size(); ++k)
     if (!(X0_[k] > X0_[k - 1]))
-      throw InputError(who + ": initial boundary values X0 must increase (domain '" +
-                       domains_[k - 1].name + "' would have non-positive material length)");
+      throw InputError(who + ": initial boundary values X0 must increase (domain '" + domains_[k - 1].name +
+                       "' would have non-positive material length)");
   createNodes(dofs, xi);
   for (int d = 0, e = 0; d < numDomains(); ++d)
     for (int k = 0; k < domains_[d].numElements; ++k, ++e) elements_.push_back({e, e + 1, consts_[e].h, d});
@@ -75,8 +74,8 @@ void SlidingBeam2D::setBoundaryKinematic(int k, TimeFunctionPtr p, const std::st
 void SlidingBeam2D::setBoundaryFree(int k, const std::string& by) {
   require(k >= 0 && k < numBoundaries(), "setBoundaryFree: bad boundary");
   if (k == 0 || k == numDomains())
-    throw InputError(by + ": boundary " + boundaryName(k) + " is an outer boundary of slidingBeam '" +
-                     name() + "'; an outer boundary must be a fixed material point or kinematically "
+    throw InputError(by + ": boundary " + boundaryName(k) + " is an outer boundary of slidingBeam '" + name() +
+                     "'; an outer boundary must be a fixed material point or kinematically "
                      "prescribed, it cannot depend on the deformation (formulation.md §4)");
   if (mode_[k] != BoundaryMode::Fixed)
     throw InputError(by + ": boundary " + boundaryName(k) + " of slidingBeam '" + name() +
@@ -122,30 +121,39 @@ void SlidingBeam2D::initialize(State& s) const {
 }
 
 void SlidingBeam2D::addResidual(const Eval& ev, double* r) const {
-  forEachElement(numElements(), 8, buffer_, [&](int e, double* re) {
-    double Q[8], Qd[8], Qdd[8];
-    gather8(e, ev.z, Q);
-    gather8(e, ev.zd, Qd);
-    gather8(e, ev.zdd, Qdd);
-    for (int i = 0; i < 8; ++i) re[i] = 0.0;
-    kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
-  }, [&](int e, const double* re) {
-    const auto& ix = elemIdx_[e];
-    for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
-  });
+  forEachElement(
+      numElements(), 8, buffer_,
+      [&](int e, double* re) {
+        double Q[8], Qd[8], Qdd[8];
+        gather8(e, ev.z, Q);
+        gather8(e, ev.zd, Qd);
+        gather8(e, ev.zdd, Qdd);
+        for (int i = 0; i < 8; ++i) re[i] = 0.0;
+        kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
+      },
+      [&](int e, const double* re) {
+        const auto& ix = elemIdx_[e];
+        for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
+      });
 }
 
 void SlidingBeam2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {
-  forEachElement(numElements(), 64, buffer_, [&](int e, double* Je) {
-    double Q[8], Qd[8], Qdd[8];
-    gather8(e, ev.z, Q);
-    gather8(e, ev.zd, Qd);
-    gather8(e, ev.zdd, Qdd);
-    const auto& E = consts_[e];
-    localJacobian<8>(Q, Qd, Qdd, c, [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
-      kernels::slidingResidual(E, section_, irho_, q, qd, qdd, r, omit_);
-    }, Je);
-  }, [&](int e, const double* Je) { J.add(blocks_[e], Je); });
+  forEachElement(
+      numElements(), 64, buffer_,
+      [&](int e, double* Je) {
+        double Q[8], Qd[8], Qdd[8];
+        gather8(e, ev.z, Q);
+        gather8(e, ev.zd, Qd);
+        gather8(e, ev.zdd, Qdd);
+        const auto& E = consts_[e];
+        localJacobian<8>(
+            Q, Qd, Qdd, c,
+            [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
+              kernels::slidingResidual(E, section_, irho_, q, qd, qdd, r, omit_);
+            },
+            Je);
+      },
+      [&](int e, const double* Je) { J.add(blocks_[e], Je); });
 }
 
 ElementEnergy SlidingBeam2D::energy(const Eval& ev) const {
@@ -168,8 +176,8 @@ void SlidingBeam2D::checkState(const Eval& ev) const {
     if (!(l > collapseRatio_ * l0)) {
       std::ostringstream os;
       os << "slidingBeam '" << name() << "': domain '" << domains_[i].name << "' "
-         << (l <= 0 ? "inverted" : "collapsed") << ": material length " << l << " m is below "
-         << collapseRatio_ << " of its reference length " << l0
+         << (l <= 0 ? "inverted" : "collapsed") << ": material length " << l << " m is below " << collapseRatio_
+         << " of its reference length " << l0
          << " m; the stretched-coordinate map is singular (formulation.md §7, known limit)";
       throw NumericalError(os.str(), ev.t);
     }
@@ -254,8 +262,9 @@ Attachment SlidingBeam2D::attachmentAt(double xi) const {
   // (a fixed or kinematic boundary, or a node of a domain whose boundaries are).
   a.mustBeDriven[3] = w != 0.0;
   a.mustBeDriven[4] = w != 1.0;
-  a.requirement = "a marker at a sliding-beam node whose material point is an unknown "
-                  "(a free domain boundary) is not supported; use a MovingSupport there";
+  a.requirement =
+      "a marker at a sliding-beam node whose material point is an unknown "
+      "(a free domain boundary) is not supported; use a MovingSupport there";
   a.label = typeName() + " '" + name() + "' node " + std::to_string(n);
   return a;
 }

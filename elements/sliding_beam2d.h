@@ -19,9 +19,9 @@ class SlidingBeam2D final : public Beam2D {
  public:
   struct DomainSpec {
     std::string name;
-    double length;                ///< reference length l_i0 in ξ [m]
-    int elements;                 ///< element count (≥ 1)
-    std::optional<double> X0;     ///< initial X_i of the domain's start; default ξ_i
+    double length;             ///< reference length l_i0 in ξ [m]
+    int elements;              ///< element count (≥ 1)
+    std::optional<double> X0;  ///< initial X_i of the domain's start; default ξ_i
   };
   struct Domain {
     std::string name;
@@ -58,9 +58,7 @@ class SlidingBeam2D final : public Beam2D {
   /// consistent with the constraints.
   void setInitialBoundaryRate(int k, double rate) { Xd0_.at(k) = rate; }
   /// Current material length of domain i [m].
-  double domainLength(int i, const Eval& e) const {
-    return e.z[boundaryIdx_[i + 1]] - e.z[boundaryIdx_[i]];
-  }
+  double domainLength(int i, const Eval& e) const { return e.z[boundaryIdx_[i + 1]] - e.z[boundaryIdx_[i]]; }
   /// Stops with NumericalError once a domain's material length falls below this
   /// fraction of its reference length (default 1e-3).
   void setCollapseRatio(double r) { collapseRatio_ = r; }

@@ -38,8 +38,8 @@ namespace kernels {
 /// Written with the factored constants: per component c, g_c = Δq_c/h, ġ_c = Δq̇_c/h and
 /// the nodal projections P_v(x) = p_v·x, P_w(x) = p_w·x.
 template <class S>
-void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, const double* irho,
-                     const S* Q, const S* Qd, const S* Qdd, S* r, unsigned omit = 0) {
+void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, const double* irho, const S* Q,
+                     const S* Qd, const S* Qdd, S* r, unsigned omit = 0) {
   const S* q = Q;
   const S* qd = Qd;
   const S* qdd = Qdd;
@@ -72,13 +72,13 @@ void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, con
     r[c] += I * r0;
     r[3 + c] += I * r1;
     // Scalars of r_a, r_b.
-    K += I * g * g;                                              // ρR = c_r K, ρS = c_s K, ρT = c_t K
-    Kd += I * gd * g;                                            // q̇ᵀRq = c_r Kd, ...
-    qddV += I * (E.pv[0] * qdd[c] + E.pv[1] * qdd[3 + c]) * g;   // q̈ᵀ V q
-    qddW += I * (E.pw[0] * qdd[c] + E.pw[1] * qdd[3 + c]) * g;   // q̈ᵀ W q
-    qdVqd += I * Pvd * gd;                                       // q̇ᵀ V q̇
-    qdWqd += I * Pwd * gd;                                       // q̇ᵀ W q̇
-    qdMqd += I * (qd[c] * mqd0 + qd[3 + c] * mqd1);              // q̇ᵀ M q̇
+    K += I * g * g;                                             // ρR = c_r K, ρS = c_s K, ρT = c_t K
+    Kd += I * gd * g;                                           // q̇ᵀRq = c_r Kd, ...
+    qddV += I * (E.pv[0] * qdd[c] + E.pv[1] * qdd[3 + c]) * g;  // q̈ᵀ V q
+    qddW += I * (E.pw[0] * qdd[c] + E.pw[1] * qdd[3 + c]) * g;  // q̈ᵀ W q
+    qdVqd += I * Pvd * gd;                                      // q̇ᵀ V q̇
+    qdWqd += I * Pwd * gd;                                      // q̇ᵀ W q̇
+    qdMqd += I * (qd[c] * mqd0 + qd[3 + c] * mqd1);             // q̇ᵀ M q̇
   }
   // Internal forces, J = l0/l, current element length h l/l0.
   S f[6], W, lW;
@@ -95,8 +95,7 @@ void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, con
 }
 
 /// Kinetic energy T_e = ½ Q̇ᵀ M_aug Q̇ (P-141) [J].
-inline double slidingKinetic(const SlidingElementConstants& E, const double* irho, const double* Q,
-                             const double* Qd) {
+inline double slidingKinetic(const SlidingElementConstants& E, const double* irho, const double* Q, const double* Qd) {
   const double *q = Q, *qd = Qd;
   const double l = Q[6] - Q[7], ad = Qd[6], bd = Qd[7], nb = 1.0 / E.h;
   double qdMqd = 0, qdVq = 0, qdWq = 0, K = 0;
@@ -107,7 +106,8 @@ inline double slidingKinetic(const SlidingElementConstants& E, const double* irh
     qdWq += irho[c] * (E.pw[0] * qd[c] + E.pw[1] * qd[3 + c]) * g;
     K += irho[c] * g * g;
   }
-  return (l * qdMqd + 2.0 * (ad * qdVq - bd * qdWq) + (ad * ad * E.cr - 2.0 * ad * bd * E.cs + bd * bd * E.ct) * K / l) /
+  return (l * qdMqd + 2.0 * (ad * qdVq - bd * qdWq) +
+          (ad * ad * E.cr - 2.0 * ad * bd * E.cs + bd * bd * E.ct) * K / l) /
          (2.0 * E.l0);
 }
 

@@ -13,16 +13,15 @@ namespace slidebeam::examples {
 Model slidingSpaghetti(const SpaghettiParameters& p) {
   Model m;
   const BeamSection section = BeamSection::fromMaterial(1e7, 0.0, 5.0 / 6.0, 1e3, 1.0, 0.2);
-  auto& beam = m.add<SlidingBeam2D>("beam", section,
-                                    std::vector<SlidingBeam2D::DomainSpec>{{"inside", 1.0, p.nIn, {}},
-                                                                           {"outside", 5.0, p.nOut, {}}},
-                                    std::nullopt, 0.0, 0.0, 0.0);
+  auto& beam = m.add<SlidingBeam2D>(
+      "beam", section, std::vector<SlidingBeam2D::DomainSpec>{{"inside", 1.0, p.nIn, {}}, {"outside", 5.0, p.nOut, {}}},
+      std::nullopt, 0.0, 0.0, 0.0);
   // The left end is pulled back: s'' = −2 a0 t/T, then −2 a0 (1 − t/T), then 0.
   const double a0 = p.a0, T = p.T;
   auto retrieval = std::make_shared<IntegratedAcceleration>(
       [a0, T](double t) { return t < T / 2 ? -2 * a0 * t / T : (t < T ? -2 * a0 * (1 - t / T) : 0.0); }, 0.0, 0.0, 0.0);
-  m.add<PrescribedCoordinates>("tip_motion", std::vector<PrescribedCoordinates::Item>{
-                                                 {beam.coord(beam.nodeAt(0.0), 0), retrieval, "u1"}});
+  m.add<PrescribedCoordinates>(
+      "tip_motion", std::vector<PrescribedCoordinates::Item>{{beam.coord(beam.nodeAt(0.0), 0), retrieval, "u1"}});
   PrismaticGuide::Options guide;
   guide.openingTerm = p.openingTerm;
   m.add<PrismaticGuide>("guide", beam, beam.domainIndex("inside"), FrameSpec::ground(1.0, 0.0, 0.0), guide);

@@ -30,8 +30,10 @@ Model spinUp(const SpinUpParameters& p) {
       "t < T ? w/T*(t^2/2 + (T/(2*pi))^2*(cos(2*pi*t/T) - 1)) : w*(t - T/2)", par,
       "t < T ? w/T*(t - T/(2*pi)*sin(2*pi*t/T)) : w", "t < T ? w/T*(1 - cos(2*pi*t/T)) : 0");
   using Item = PrescribedCoordinates::Item;
-  m.add<PrescribedCoordinates>("hub_x", std::vector<Item>{{hub.coord(0), std::make_shared<ConstantFunction>(0.0), "x"}});
-  m.add<PrescribedCoordinates>("hub_y", std::vector<Item>{{hub.coord(1), std::make_shared<ConstantFunction>(0.0), "y"}});
+  m.add<PrescribedCoordinates>("hub_x",
+                               std::vector<Item>{{hub.coord(0), std::make_shared<ConstantFunction>(0.0), "x"}});
+  m.add<PrescribedCoordinates>("hub_y",
+                               std::vector<Item>{{hub.coord(1), std::make_shared<ConstantFunction>(0.0), "y"}});
   m.add<PrescribedCoordinates>("hub_rotation", std::vector<Item>{{hub.coord(2), rotation, "phi"}});
 
   const BeamSection section{2.8e7, 1e7, 1.4e4, 1.2, 6e-4};

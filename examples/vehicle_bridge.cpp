@@ -25,8 +25,8 @@ Model vehicleBridge(const VehicleBridgeParameters& p) {
   using Item = PrescribedCoordinates::Item;
   auto zero = std::make_shared<ConstantFunction>(0.0);
   const int left = bridge.nodeAt(0.0), right = bridge.nodeAt(p.L);
-  m.add<PrescribedCoordinates>("left_pin",
-                               std::vector<Item>{{bridge.coord(left, 0), zero, "u1"}, {bridge.coord(left, 1), zero, "u2"}});
+  m.add<PrescribedCoordinates>(
+      "left_pin", std::vector<Item>{{bridge.coord(left, 0), zero, "u1"}, {bridge.coord(left, 1), zero, "u2"}});
   m.add<PrescribedCoordinates>("right_pin", std::vector<Item>{{bridge.coord(right, 1), zero, "u2"}});
 
   RigidBody2D::Shape wheelShape, box;
@@ -52,9 +52,9 @@ Model vehicleBridge(const VehicleBridgeParameters& p) {
                                          MarkerSpec::on(vehicle.attachmentAt(0.0), 0, 0, 0), p.k, p.c, std::nullopt);
   MovingSupport::Options contactRows;
   contactRows.axial = contactRows.transverse = true;
-  auto& contact = m.add<MovingSupport>("contact", bridge, bridge.boundaryXi(1),
-                                       FrameSpec::onBodyAt({wheel.coord(0), wheel.coord(1), wheel.coord(2)}, 0, 0, 0),
-                                       contactRows);
+  auto& contact =
+      m.add<MovingSupport>("contact", bridge, bridge.boundaryXi(1),
+                           FrameSpec::onBodyAt({wheel.coord(0), wheel.coord(1), wheel.coord(2)}, 0, 0, 0), contactRows);
   m.addGravity({0.0, -p.g});
 
   m.addSensor<BeamSensor>("mid", bridge, BeamSensor::Where::Material, p.L / 2, std::vector<std::string>{"u2"});

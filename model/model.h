@@ -50,21 +50,21 @@ struct RunSettings {
   /// Output directory for sensors.csv and the ParaView series; it must exist. "" writes
   /// no files (sensors are still returned as arrays).
   std::string outDir;
-  std::string stem = "model";  ///< name of the .pvd series
-  bool allLoadSteps = false;   ///< a row and a frame for every static load increment
+  std::string stem = "model";               ///< name of the .pvd series
+  bool allLoadSteps = false;                ///< a row and a frame for every static load increment
   const std::atomic<bool>* stop = nullptr;  ///< checked after every step (signals)
-  bool keepTable = true;  ///< return the sensor rows in RunResult::sensors (memory grows with rows)
+  bool keepTable = true;                    ///< return the sensor rows in RunResult::sensors (memory grows with rows)
   RunObserver* observer = nullptr;
 };
 
 struct RunResult {
   RunStatus status = RunStatus::Completed;
   FailureKind failure = FailureKind::None;
-  std::string reason;         ///< why it failed or stopped ("" when completed)
-  double time = 0;            ///< last time reached [s]
-  double failureTime = 0;     ///< [s] where a numerical failure happened
+  std::string reason;      ///< why it failed or stopped ("" when completed)
+  double time = 0;         ///< last time reached [s]
+  double failureTime = 0;  ///< [s] where a numerical failure happened
   RunCounters counters;
-  SensorTable sensors;        ///< every row written, as arrays
+  SensorTable sensors;  ///< every row written, as arrays
   long rows = 0;
   int frames = 0;
   std::string csvPath, pvdPath;

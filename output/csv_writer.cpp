@@ -27,8 +27,10 @@ void CsvWriter::row(double t, const std::vector<double>& values) {
   if (values.size() != ncol_) throw std::logic_error("CsvWriter::row: wrong number of values");
   std::fprintf(f_, "%.12g", t);
   for (double v : values) {
-    if (std::isfinite(v)) std::fprintf(f_, ",%.12g", v);
-    else std::fputc(',', f_);
+    if (std::isfinite(v))
+      std::fprintf(f_, ",%.12g", v);
+    else
+      std::fputc(',', f_);
   }
   std::fputc('\n', f_);
   if (std::fflush(f_) != 0 || std::ferror(f_))

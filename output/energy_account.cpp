@@ -48,8 +48,6 @@ void EnergyAccount::update(const System& sys, const State& s) {
   prev_ = std::move(cur);
 }
 
-double EnergyAccount::balance() const {
-  return kinetic_ + strain_ - e0_ - (work_[1] + work_[2] + work_[3]);
-}
+double EnergyAccount::balance() const { return kinetic_ + strain_ - e0_ - (work_[1] + work_[2] + work_[3]); }
 
 }  // namespace slidebeam

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "output/drawing.h"
 #include "core/system.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 

@@ -22,8 +22,8 @@ struct OutputOptions {
   double sensorEvery = 0;      ///< [s]; 0 writes every step
   double vtkEvery = -1;        ///< [s]; < 0: 20 frames per dynamic run; 0: every step
   bool vtk = true;
-  bool allLoadSteps = false;   ///< write every static load increment (same t)
-  bool keepTable = true;       ///< keep the rows in memory too (table())
+  bool allLoadSteps = false;  ///< write every static load increment (same t)
+  bool keepTable = true;      ///< keep the rows in memory too (table())
 };
 
 class Output {

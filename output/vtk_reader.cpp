@@ -1,6 +1,6 @@
 // The one translation unit that includes VTK (keeps build times low).
-#include <stdexcept>
 #include "output/vtk_reader.h"
+#include <stdexcept>
 
 #include <vtkCellData.h>
 #include <vtkNew.h>
@@ -36,7 +36,8 @@ VtuSummary readVtu(const std::string& path) {
     for (vtkIdType k = 0; k < a->GetNumberOfTuples(); ++k) v[k] = a->GetComponent(k, 0);
     s.pointData.emplace_back(a->GetName(), std::move(v));
   }
-  for (int i = 0; i < g->GetCellData()->GetNumberOfArrays(); ++i) s.cellArrays.push_back(g->GetCellData()->GetArrayName(i));
+  for (int i = 0; i < g->GetCellData()->GetNumberOfArrays(); ++i)
+    s.cellArrays.push_back(g->GetCellData()->GetArrayName(i));
   for (vtkIdType k = 0; k < g->GetNumberOfPoints(); ++k) {
     double p[3];
     g->GetPoint(k, p);

@@ -20,9 +20,10 @@ std::uint64_t appendBlock(std::string& data, const std::vector<T>& v) {
 
 void dataArray(std::string& xml, const char* type, const std::string& name, int comps, std::uint64_t offset) {
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "        <DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"appended\" offset=\"%llu\"/>\n",
-                type, name.c_str(), comps, static_cast<unsigned long long>(offset));
+  std::snprintf(
+      buf, sizeof buf,
+      "        <DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"appended\" offset=\"%llu\"/>\n",
+      type, name.c_str(), comps, static_cast<unsigned long long>(offset));
   xml += buf;
 }
 
@@ -33,9 +34,11 @@ VtkSeriesWriter::VtkSeriesWriter(std::string dir, std::string stem) : dir_(std::
 void VtkSeriesWriter::write(double t, const Drawing& d) {
   std::string xml, data;
   char buf[256];
-  xml += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
-  std::snprintf(buf, sizeof buf, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n", d.numPoints(), d.numCells());
+  xml +=
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
+  std::snprintf(buf, sizeof buf, "    <Piece NumberOfPoints=\"%d\" NumberOfCells=\"%d\">\n", d.numPoints(),
+                d.numCells());
   xml += buf;
   auto arrays = [&](const char* section, const std::map<std::string, Drawing::Array>& m) {
     xml += std::string("      <") + section + ">\n";
@@ -77,8 +80,9 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
 
 void VtkSeriesWriter::writeIndex() const {
   const std::string path = pvdPath(), tmp = path + ".tmp";
-  std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                  "  <Collection>\n";
+  std::string s =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
   char buf[64];
   for (std::size_t i = 0; i < files_.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%.12g", times_[i]);

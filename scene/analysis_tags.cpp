@@ -32,7 +32,8 @@ void staticTag(const Tag& t, SceneBuilder& b) {
 void dynamicTag(const Tag& t, SceneBuilder& b) {
   IntegratorOptions o;
   const std::string scheme = t.choice("integrator", {"trapezoidal", "generalizedAlpha"}, "trapezoidal");
-  o.scheme = scheme == "trapezoidal" ? IntegratorOptions::Scheme::Trapezoidal : IntegratorOptions::Scheme::GeneralizedAlpha;
+  o.scheme =
+      scheme == "trapezoidal" ? IntegratorOptions::Scheme::Trapezoidal : IntegratorOptions::Scheme::GeneralizedAlpha;
   o.rhoInf = t.number("rhoInf", 0.9);
   if (o.rhoInf < 0 || o.rhoInf > 1) t.fail("rhoInf", "must be in [0, 1]");
   if (scheme == "trapezoidal" && t.has("rhoInf")) t.fail("rhoInf", "applies to integrator=\"generalizedAlpha\" only");

@@ -7,7 +7,8 @@ namespace slidebeam {
 BeamSection readSection(const Tag& t) {
   BeamSection s;
   const bool direct = t.has("EA"), material = t.has("E");
-  if (direct == material) t.fail("", "give the section either as EA, GA, EI, rhoA, rhoI or as E, nu, shearFactor, rho, b, h");
+  if (direct == material)
+    t.fail("", "give the section either as EA, GA, EI, rhoA, rhoI or as E, nu, shearFactor, rho, b, h");
   if (direct) {
     s.EA = t.positive("EA");
     s.GA = t.positive("GA");
@@ -39,8 +40,8 @@ int parseBoundary(const Tag& t, const std::string& attr, const SlidingBeam2D& be
     if (d >= 0 && side == "end") return d + 1;
   }
   const std::string near = nearestName(v, names);
-  t.fail(attr, "'" + v + "' is not a boundary of slidingBeam '" + beam.name() + "' (use <domain>.start or <domain>.end" +
-                   (near.empty() ? "" : ", e.g. '" + near + "'") + ")");
+  t.fail(attr, "'" + v + "' is not a boundary of slidingBeam '" + beam.name() +
+                   "' (use <domain>.start or <domain>.end" + (near.empty() ? "" : ", e.g. '" + near + "'") + ")");
 }
 
 int parseDomain(const Tag& t, const std::string& attr, const SlidingBeam2D& beam) {
@@ -50,7 +51,8 @@ int parseDomain(const Tag& t, const std::string& attr, const SlidingBeam2D& beam
   std::vector<std::string> names;
   for (int i = 0; i < beam.numDomains(); ++i) names.push_back(beam.domain(i).name);
   const std::string near = nearestName(v, names);
-  t.fail(attr, "slidingBeam '" + beam.name() + "' has no domain '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  t.fail(attr, "slidingBeam '" + beam.name() + "' has no domain '" + v + "'" +
+                   (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
 double readXi(const Tag& t, const Beam2D& beam, bool nodeRequired, const std::string& suffix) {

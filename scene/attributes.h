@@ -1,8 +1,8 @@
 // Attribute parsing shared by the beam-related scene tags.
 #pragma once
-#include "scene/tag.h"
 #include "elements/beam_section.h"
 #include "elements/sliding_beam2d.h"
+#include "scene/tag.h"
 
 namespace slidebeam {
 

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "scene/attributes.h"
 #include "elements/beam_ge2d.h"
 #include "elements/sliding_beam2d.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "scene/attributes.h"
 #include "elements/point_mass2d.h"
 #include "elements/rigid_body2d.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {

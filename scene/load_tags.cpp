@@ -5,13 +5,13 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "scene/attributes.h"
 #include "elements/loads/body_load.h"
 #include "elements/loads/distributed_load.h"
 #include "elements/loads/point_load.h"
 #include "elements/point_mass2d.h"
 #include "elements/rigid_body2d.h"
 #include "elements/sliding_beam2d.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {
@@ -48,7 +48,7 @@ void pointLoadTag(const Tag& t, SceneBuilder& b) {
   if (t.has("mass")) {
     auto& m = b.ref<PointMass2D>(t, "mass", "pointMass");
     b.model().add(std::make_unique<NodalLoad>(name, std::vector<CoordId>{m.coord(0), m.coord(1)},
-                                               std::vector<double>{f[0], f[1]}, t.timeFunction("scale")));
+                                              std::vector<double>{f[0], f[1]}, t.timeFunction("scale")));
     return;
   }
   Beam2D& beam = b.ref<Beam2D>(t, "beam", "beam or slidingBeam");
@@ -70,8 +70,9 @@ void bodyLoadTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   auto& body = b.ref<RigidBody2D>(t, "body", "rigidBody");
   const auto p = t.vector("point", {0.0, 0.0});
-  b.model().add(std::make_unique<BodyLoad>(name, body, std::array<double, 3>{t.number("F1", 0.0), t.number("F2", 0.0), t.number("M", 0.0)},
-                                            std::array<double, 2>{p[0], p[1]}, t.timeFunction("scale")));
+  b.model().add(std::make_unique<BodyLoad>(
+      name, body, std::array<double, 3>{t.number("F1", 0.0), t.number("F2", 0.0), t.number("M", 0.0)},
+      std::array<double, 2>{p[0], p[1]}, t.timeFunction("scale")));
   t.noChildren();
 }
 

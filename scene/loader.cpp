@@ -3,8 +3,8 @@
 #include <tinyxml2.h>
 
 #include <filesystem>
-#include <set>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/errors.h"
@@ -59,8 +59,7 @@ void sensorTag(const Tag& t, SceneBuilder& b, const TagRegistry& reg) {
   t.fail("", "a sensor needs one of the attributes " + keys);
 }
 
-Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides& overrides,
-            const TagRegistry& reg) {
+Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides& overrides, const TagRegistry& reg) {
   Scene scene;
   scene.file = file;
   scene.stem = std::filesystem::path(file).stem().string();
@@ -76,7 +75,8 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
   // Pass 1: parameters in order, with overrides replacing their values.
   std::map<std::string, std::string> over(overrides.begin(), overrides.end());
   std::set<std::string> used;
-  for (const tinyxml2::XMLElement* e = root->FirstChildElement("parameter"); e; e = e->NextSiblingElement("parameter")) {
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement("parameter"); e;
+       e = e->NextSiblingElement("parameter")) {
     Tag t(e, file, scene.params);
     const std::string n = t.str("name");
     std::string text = t.str("value");
@@ -120,8 +120,10 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
     }
     // Errors raised by the objects themselves get this tag's location.
     try {
-      if (name == "sensor") sensorTag(t, b, reg);
-      else (*f)(t, b);
+      if (name == "sensor")
+        sensorTag(t, b, reg);
+      else
+        (*f)(t, b);
     } catch (const InputError& ex) {
       if (ex.located()) throw;
       t.fail("", ex.what());

@@ -65,6 +65,4 @@ Scene loadScene(const std::string& path, const Overrides& overrides, const TagRe
 Scene loadSceneText(const std::string& text, const std::string& fileName, const Overrides& overrides,
                     const TagRegistry& registry);
 
-
-
 }  // namespace slidebeam

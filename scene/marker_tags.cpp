@@ -4,12 +4,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/errors.h"
-#include "scene/attributes.h"
 #include "constraints/joint.h"
+#include "core/errors.h"
 #include "elements/beam2d.h"
 #include "elements/forces/spring_damper.h"
 #include "elements/rigid_body2d.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {
@@ -34,7 +34,9 @@ MarkerSpec readMarker(const Tag& t, SceneBuilder& b, const std::string& sfx) {
 void jointTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   const std::string type = t.choice("type", {"revolute", "rigid", "prismatic"}, "revolute");
-  const Joint::Type jt = type == "revolute" ? Joint::Type::Revolute : type == "rigid" ? Joint::Type::Rigid : Joint::Type::Prismatic;
+  const Joint::Type jt = type == "revolute" ? Joint::Type::Revolute
+                         : type == "rigid"  ? Joint::Type::Rigid
+                                            : Joint::Type::Prismatic;
   MarkerSpec m1 = readMarker(t, b, "1"), m2 = readMarker(t, b, "2");
   b.model().add(std::make_unique<Joint>(name, jt, m1, m2, t.number("angleOffset", 0.0), b.dofs()));
   t.noChildren();

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/errors.h"
-#include "scene/attributes.h"
 #include "constraints/prescribed_coordinates.h"
+#include "core/errors.h"
 #include "elements/point_mass2d.h"
 #include "elements/rigid_body2d.h"
 #include "elements/sliding_beam2d.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {
@@ -19,7 +19,8 @@ int componentOf(const Tag& t, const std::string& attr, const std::string& c) {
   for (int i = 0; i < 3; ++i)
     if (names[i] == c) return i;
   const std::string near = nearestName(c, names);
-  t.fail(attr, "unknown coordinate '" + c + "' (use u1, u2, theta" + (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
+  t.fail(attr, "unknown coordinate '" + c + "' (use u1, u2, theta" +
+                   (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
 }
 
 // The coordinate of a beam node or a mass named by the tag.

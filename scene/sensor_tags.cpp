@@ -5,12 +5,12 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "scene/attributes.h"
 #include "elements/beam_sensor.h"
 #include "elements/body_sensor.h"
 #include "elements/rigid_body2d.h"
 #include "elements/sliding_beam2d.h"
 #include "output/reaction_sensor.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {
@@ -34,15 +34,27 @@ void beamSensorTag(const Tag& t, SceneBuilder& b) {
   W where = W::Xi;
   double value = 0;
   int kinds = 0;
-  if (t.has("xi") || t.has("at")) { where = W::Xi; value = readXi(t, beam, false); ++kinds; }
+  if (t.has("xi") || t.has("at")) {
+    where = W::Xi;
+    value = readXi(t, beam, false);
+    ++kinds;
+  }
   if (t.has("boundary")) {
     if (!sb) t.fail("boundary", "boundaries exist on slidingBeam only");
     where = W::Boundary;
     value = parseBoundary(t, "boundary", *sb);
     ++kinds;
   }
-  if (t.has("axial")) { where = W::Axial; value = t.number("axial"); ++kinds; }
-  if (t.has("material")) { where = W::Material; value = t.number("material"); ++kinds; }
+  if (t.has("axial")) {
+    where = W::Axial;
+    value = t.number("axial");
+    ++kinds;
+  }
+  if (t.has("material")) {
+    where = W::Material;
+    value = t.number("material");
+    ++kinds;
+  }
   if (t.has("domain")) {
     if (!sb) t.fail("domain", "domains exist on slidingBeam only");
     where = W::Domain;

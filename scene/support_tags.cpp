@@ -4,12 +4,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/errors.h"
-#include "scene/attributes.h"
 #include "constraints/moving_support.h"
 #include "constraints/prismatic_guide.h"
+#include "core/errors.h"
 #include "elements/rigid_body2d.h"
 #include "elements/sliding_beam2d.h"
+#include "scene/attributes.h"
 
 namespace slidebeam {
 namespace {
@@ -35,9 +35,10 @@ void sectionTag(const Tag& t, SceneBuilder& b) {
   auto& beam = b.ref<SlidingBeam2D>(t, "beam", "slidingBeam");
   const int k = parseBoundary(t, "at", beam);
   if (k == 0 || k == beam.numDomains())
-    t.fail("at", "'" + t.str("at") + "' is an outer boundary: a spatially fixed section would make it depend on "
-                 "the deformation, which the formulation does not allow (formulation.md §4); hold a material end "
-                 "with <movingSupport> or <fix> instead");
+    t.fail("at", "'" + t.str("at") +
+                     "' is an outer boundary: a spatially fixed section would make it depend on "
+                     "the deformation, which the formulation does not allow (formulation.md §4); hold a material end "
+                     "with <movingSupport> or <fix> instead");
   const double xi = beam.boundaryXi(k);
   const double x = t.number("x");
   const auto e1 = beam.toGlobal(1.0, 0.0);

@@ -11,7 +11,9 @@
 #include "core/expression.h"
 #include "core/time_function.h"
 
-namespace tinyxml2 { class XMLElement; }
+namespace tinyxml2 {
+class XMLElement;
+}
 
 namespace slidebeam {
 

@@ -9,6 +9,7 @@ PKGS=(
   paraview-dev python3-paraview xvfb xauth
   libgtest-dev libmuparser-dev libcli11-dev libbenchmark-dev
   python3-matplotlib python3-numpy
+  clang-format
 )
 missing=()
 for p in "${PKGS[@]}"; do

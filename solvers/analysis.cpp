@@ -60,12 +60,15 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   ti.initialize(s);
   out.dynamicStart(s, tEnd_);
   const double tStart = s.t;
-  return ti.run(s, tEnd_, [&](const State& x) {
-    const auto w = Clock::now();
-    out.step(x);
-    record.outputSeconds += seconds(w);
-    if (rc.progress) rc.progress((x.t - tStart) / (tEnd_ - tStart), x.t);
-  }, rc.stop);
+  return ti.run(
+      s, tEnd_,
+      [&](const State& x) {
+        const auto w = Clock::now();
+        out.step(x);
+        record.outputSeconds += seconds(w);
+        if (rc.progress) rc.progress((x.t - tStart) / (tEnd_ - tStart), x.t);
+      },
+      rc.stop);
 }
 
 }  // namespace slidebeam

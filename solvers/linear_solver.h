@@ -11,7 +11,6 @@
 
 namespace slidebeam {
 
-
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;

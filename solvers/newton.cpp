@@ -33,8 +33,10 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
   NewtonRecord fail;
   std::string reason;
-  if (!opt_.modified || !haveMatrix_ || refreshNext_) refresh(p, x);
-  else fresh_ = false;
+  if (!opt_.modified || !haveMatrix_ || refreshNext_)
+    refresh(p, x);
+  else
+    fresh_ = false;
   x0_ = x;
   const Eigen::VectorXd& x0 = x0_;
   static const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
@@ -62,7 +64,10 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         double wv = 0;
         for (int i = 0; i < nq; ++i) {
           const double v = std::abs(dx_[i]) / (opt_.atol + opt_.rtol * std::abs(x[i]));
-          if (v > wv) { wv = v; worst = i; }
+          if (v > wv) {
+            wv = v;
+            worst = i;
+          }
         }
         std::fprintf(stderr, "  it %d |dx| %.3e |r| %.3e worst unknown %d\n", it, n, r_.cwiseAbs().maxCoeff(), worst);
       }
@@ -71,10 +76,13 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         fail.residual = std::numeric_limits<double>::infinity();
         fail.worstIndex = -1;
         for (int i = 0; i < r_.size(); ++i)
-          if (!std::isfinite(r_[i])) { fail.worstIndex = i; break; }
-        throw ConvergenceError(fail.worstIndex >= 0 ? "the residual is not finite (NaN or Inf)"
-                                                    : "the Newton increment is not finite",
-                               fail);
+          if (!std::isfinite(r_[i])) {
+            fail.worstIndex = i;
+            break;
+          }
+        throw ConvergenceError(
+            fail.worstIndex >= 0 ? "the residual is not finite (NaN or Inf)" : "the Newton increment is not finite",
+            fail);
       }
       fail.increment = n;
       if (prev > 0) {  // prev = 0: first increment with this matrix

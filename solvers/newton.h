@@ -33,7 +33,7 @@ class NonlinearProblem {
 struct NewtonOptions {
   double rtol = 1e-10, atol = 1e-10;  ///< weights of the increment norm [m, rad]
   int maxIterations = 25;
-  bool modified = true;       ///< reuse the iteration matrix while it contracts well
+  bool modified = true;  ///< reuse the iteration matrix while it contracts well
   /// Refactor for the next solve once θ exceeds this. Fresh matrices also leave less
   /// iteration error in the accepted state, which improves the next predictor; 0.02 is
   /// the measured optimum of the dynamic spaghetti (docs/performance.md).
@@ -47,7 +47,6 @@ struct NewtonStats {
   long iterations = 0, jacobians = 0, residuals = 0;
 };
 
-
 class NewtonSolver {
  public:
   NewtonSolver(NewtonOptions opt, LinearSolverKind kind);
@@ -57,7 +56,10 @@ class NewtonSolver {
   /// name of the worst unknown (it knows the model).
   void solve(NonlinearProblem& p, Eigen::VectorXd& x);
   /// Forces a new iteration matrix at the next solve (after a step-size change).
-  void invalidate() { fresh_ = false; haveMatrix_ = false; }
+  void invalidate() {
+    fresh_ = false;
+    haveMatrix_ = false;
+  }
   const NewtonStats& stats() const { return stats_; }
   const NewtonOptions& options() const { return opt_; }
   LinearSolver& linear() { return *linear_; }

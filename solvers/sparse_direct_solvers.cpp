@@ -25,7 +25,8 @@ class KluSolver final : public LinearSolver {
     release();
     n_ = A.n;
     sym_ = klu_analyze(A.n, const_cast<int*>(A.colPtr.data()), const_cast<int*>(A.rowIdx.data()), &common_);
-    if (!sym_) throw SingularMatrixError("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")", -1);
+    if (!sym_)
+      throw SingularMatrixError("KLU symbolic analysis failed (status " + std::to_string(common_.status) + ")", -1);
   }
 
   void factorize(const CscMatrix& A) override {
@@ -78,9 +79,10 @@ class UmfpackSolver final : public LinearSolver {
 
   void analyze(const CscMatrix& A) override {
     release();
-    const int st = umfpack_di_symbolic(A.n, A.n, A.colPtr.data(), A.rowIdx.data(), A.values.data(), &sym_,
-                                       control_, info_);
-    if (st != UMFPACK_OK) throw SingularMatrixError("UMFPACK symbolic analysis failed (status " + std::to_string(st) + ")", -1);
+    const int st =
+        umfpack_di_symbolic(A.n, A.n, A.colPtr.data(), A.rowIdx.data(), A.values.data(), &sym_, control_, info_);
+    if (st != UMFPACK_OK)
+      throw SingularMatrixError("UMFPACK symbolic analysis failed (status " + std::to_string(st) + ")", -1);
   }
 
   void factorize(const CscMatrix& A) override {
@@ -89,7 +91,8 @@ class UmfpackSolver final : public LinearSolver {
     if (num_) umfpack_di_free_numeric(&num_);
     ++count_;
     const int st = umfpack_di_numeric(A.colPtr.data(), A.rowIdx.data(), A.values.data(), sym_, &num_, control_, info_);
-    if (st != UMFPACK_OK) throw SingularMatrixError("the iteration matrix is singular (UMFPACK status " + std::to_string(st) + ")", -1);
+    if (st != UMFPACK_OK)
+      throw SingularMatrixError("the iteration matrix is singular (UMFPACK status " + std::to_string(st) + ")", -1);
   }
 
   FactorSize factorSize() const override {
@@ -102,8 +105,8 @@ class UmfpackSolver final : public LinearSolver {
   void solve(double* b) override {
     require(num_ != nullptr, "UmfpackSolver::solve before factorize");
     x_.assign(b, b + A_.n);
-    umfpack_di_solve(UMFPACK_A, A_.colPtr.data(), A_.rowIdx.data(), A_.values.data(), b, x_.data(), num_,
-                     control_, info_);
+    umfpack_di_solve(UMFPACK_A, A_.colPtr.data(), A_.rowIdx.data(), A_.values.data(), b, x_.data(), num_, control_,
+                     info_);
   }
 
  private:

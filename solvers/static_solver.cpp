@@ -75,8 +75,8 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
       s.z = saved;
       if (bisections >= opt_.maxBisections) {
         std::ostringstream os;
-        os << "statics: " << (why.empty() ? "non-finite state" : why) << " at load factor "
-           << target << " after " << bisections << " bisections; max |residual| = " << rec.residual;
+        os << "statics: " << (why.empty() ? "non-finite state" : why) << " at load factor " << target << " after "
+           << bisections << " bisections; max |residual| = " << rec.residual;
         if (rec.worstIndex >= 0) os << " at " << sys_.dofs().label(rec.worstIndex);
         throw NumericalError(os.str(), s.t);
       }

@@ -10,8 +10,8 @@
 namespace slidebeam {
 
 struct StaticOptions {
-  int loadSteps = 1;     ///< equal load increments (applied loads are scaled, not motions)
-  int maxBisections = 6; ///< halvings of a load increment that fails to converge
+  int loadSteps = 1;      ///< equal load increments (applied loads are scaled, not motions)
+  int maxBisections = 6;  ///< halvings of a load increment that fails to converge
   NewtonOptions newton{1e-10, 1e-10, 30, false, 0.25, false};
   LinearSolverKind linear = LinearSolverKind::Klu;
 };
@@ -25,8 +25,8 @@ class StaticSolver {
  public:
   StaticSolver(System& sys, StaticOptions opt);
   /// Solves at time s.t, starting from s, with zero rates and accelerations (driven
-  /// coordinates at their values at s.t); afterwards the initial rates of s are restored. `loadStep` is called after each
-  /// converged increment with its load factor. Throws NumericalError.
+  /// coordinates at their values at s.t); afterwards the initial rates of s are restored. `loadStep` is called after
+  /// each converged increment with its load factor. Throws NumericalError.
   void solve(State& s, const std::function<void(const State&, double)>& loadStep = {});
   const StaticStats& stats() const;
 

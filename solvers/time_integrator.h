@@ -20,9 +20,9 @@ namespace slidebeam {
 struct IntegratorOptions {
   enum class Scheme { Trapezoidal, GeneralizedAlpha };
   Scheme scheme = Scheme::Trapezoidal;
-  double rhoInf = 0.9;     ///< spectral radius at infinity (generalized-α), 0..1
-  double dt = 1e-3;        ///< constant step [s]
-  int maxHalvings = 0;     ///< step halvings allowed after a Newton failure
+  double rhoInf = 0.9;  ///< spectral radius at infinity (generalized-α), 0..1
+  double dt = 1e-3;     ///< constant step [s]
+  int maxHalvings = 0;  ///< step halvings allowed after a Newton failure
   NewtonOptions newton;
   LinearSolverKind linear = LinearSolverKind::Klu;
 };

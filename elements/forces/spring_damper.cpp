@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "core/autodiff.h"
-#include "output/drawing.h"
 #include "core/errors.h"
 #include "core/state.h"
+#include "output/drawing.h"
 
 namespace slidebeam {
 
@@ -76,7 +76,8 @@ void SpringDamper::addJacobian(const Eval& e, const JacobianCoefficients& c, Spa
     q[i] = idx_[i] >= 0 ? e.z[idx_[i]] : 0.0;
     qd[i] = idx_[i] >= 0 ? e.zd[idx_[i]] : 0.0;
   }
-  localJacobian<N>(q, qd, zero, c, [&](const auto* x, const auto* xd, const auto*, auto* r) { kernel(x, xd, e.t, r); }, Je);
+  localJacobian<N>(
+      q, qd, zero, c, [&](const auto* x, const auto* xd, const auto*, auto* r) { kernel(x, xd, e.t, r); }, Je);
   J.add(block_, Je);
 }
 
@@ -101,7 +102,6 @@ void SpringDamper::draw(const Eval& e, Drawing& d) const {
   const int a = d.addPoint(p1x, p1y), b = d.addPoint(p2x, p2y);
   d.addCell(Drawing::CellType::Line, {a, b});
 }
-
 
 std::vector<std::string> SpringDamper::reactionFields() const { return {"length", "force"}; }
 

@@ -5,8 +5,8 @@
 #pragma once
 #include <optional>
 
-#include "core/marker.h"
 #include "core/component.h"
+#include "core/marker.h"
 
 namespace slidebeam {
 

@@ -100,9 +100,9 @@ void DistributedLoad::addJacobian(const Eval& ev, const JacobianCoefficients& jc
   for (const Elem& x : elems_) {
     if (x.idx[6] < 0) continue;
     for (int i = 0; i < 8; ++i) Q[i] = ev.z[x.idx[i]];
-    localJacobian<8>(Q, zero, zero, jc, [&](const auto* q, const auto*, const auto*, auto* r) {
-      elementLoad(f_, x.half, x.inv_l0, s, q, r);
-    }, Je);
+    localJacobian<8>(
+        Q, zero, zero, jc,
+        [&](const auto* q, const auto*, const auto*, auto* r) { elementLoad(f_, x.half, x.inv_l0, s, q, r); }, Je);
     J.add(blocks_[b++], Je);
   }
   for (const EndTerm& t : ends_) {

@@ -17,8 +17,8 @@ namespace slidebeam {
 class DistributedLoad final : public Load {
  public:
   /// Acts on elements [firstElement, lastElement] of `beam`; the value is global.
-  DistributedLoad(std::string name, const Beam2D& beam, int firstElement, int lastElement,
-                  std::array<double, 3> value, TimeFunctionPtr scale);
+  DistributedLoad(std::string name, const Beam2D& beam, int firstElement, int lastElement, std::array<double, 3> value,
+                  TimeFunctionPtr scale);
   std::string typeName() const override { return "distributedLoad"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
@@ -26,9 +26,9 @@ class DistributedLoad final : public Load {
 
  private:
   struct EndTerm {
-    int iX = -1;        ///< unified index of the boundary coordinate
-    int node[3];        ///< unified indices of the boundary node
-    double sign = 0;    ///< +1 at the range end, −1 at its start
+    int iX = -1;      ///< unified index of the boundary coordinate
+    int node[3];      ///< unified indices of the boundary node
+    double sign = 0;  ///< +1 at the range end, −1 at its start
     BlockId block;
   };
   struct Elem {

@@ -51,14 +51,13 @@ void PointLoad::addJacobian(const Eval& ev, const JacobianCoefficients& c, Spars
   if (s == 0.0 || !P_.stretched() || c.k == 0.0) return;
   double loc[BeamPoint::N], zero[BeamPoint::N] = {0}, Je[BeamPoint::N * BeamPoint::N];
   P_.gather(ev.z, loc);
-  localJacobian<BeamPoint::N>(loc, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) {
-    pointLoadResidual(P_, F_, s, q, r);
-  }, Je);
+  localJacobian<BeamPoint::N>(
+      loc, zero, zero, c, [&](const auto* q, const auto*, const auto*, auto* r) { pointLoadResidual(P_, F_, s, q, r); },
+      Je);
   J.add(block_, Je);
 }
 
-NodalLoad::NodalLoad(std::string name, std::vector<CoordId> coords, std::vector<double> values,
-                     TimeFunctionPtr scale)
+NodalLoad::NodalLoad(std::string name, std::vector<CoordId> coords, std::vector<double> values, TimeFunctionPtr scale)
     : Load(std::move(name), std::move(scale)), coords_(std::move(coords)), values_(std::move(values)) {
   require(coords_.size() == values_.size(), "NodalLoad: coordinate and value counts differ");
 }

@@ -10,8 +10,7 @@ namespace slidebeam {
 
 class PointLoad final : public Load {
  public:
-  PointLoad(std::string name, const Beam2D& beam, double xi, std::array<double, 3> value,
-            TimeFunctionPtr scale);
+  PointLoad(std::string name, const Beam2D& beam, double xi, std::array<double, 3> value, TimeFunctionPtr scale);
   std::string typeName() const override { return "pointLoad"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;

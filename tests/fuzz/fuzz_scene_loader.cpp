@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "scene/standard_tags.h"
 #include "core/errors.h"
+#include "scene/standard_tags.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

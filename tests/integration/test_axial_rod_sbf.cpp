@@ -23,7 +23,8 @@ TEST(AxialRodSbf, AgreesWithGebtAndTheDifferenceShrinksUnderRefinement) {
     ASSERT_EQ(s.size(), g.size());
     diff.push_back(maxDiff(s.col("tip.u1"), g.col("tip.u1")));
   }
-  std::printf("[table] axial rod max |u_SBF - u_GEBT| at the tip, n=16,64,256: %.3e %.3e %.3e\n", diff[0], diff[1], diff[2]);
+  std::printf("[table] axial rod max |u_SBF - u_GEBT| at the tip, n=16,64,256: %.3e %.3e %.3e\n", diff[0], diff[1],
+              diff[2]);
   EXPECT_LT(diff[1], diff[0]);
   EXPECT_LT(diff[2], diff[1]);
   // The independent prototype of formulation.md §7.1 finds 4.3e-4 (n = 64), 1.6e-4 (256).
@@ -70,7 +71,8 @@ double energyDrift(unsigned omit) {
 
 TEST(AxialRodSbf, EnergyIsConservedAndATransportTermIsEssential) {
   const double full = energyDrift(0), noStretch = energyDrift(kOmitStretchRate);
-  std::printf("[table] axial rod SBF n=64 relative energy drift: full %.2e, without (l'/l0) M q' %.2e\n", full, noStretch);
+  std::printf("[table] axial rod SBF n=64 relative energy drift: full %.2e, without (l'/l0) M q' %.2e\n", full,
+              noStretch);
   // The trapezoidal rule is not exactly conservative for the (nonlinear) moving mesh:
   // the drift is second order in dt, about 1e-5 here (formulation.md §7.1).
   EXPECT_LT(full, 1e-4);

@@ -20,7 +20,8 @@ TEST(AxiallyMovingBeam, AtRestAgreesWithAConventionalPrestrainedBeam) {
   std::vector<double> diff, sbfChange, gebtChange;
   std::vector<double> prevS, prevG;
   for (int n : {16, 32, 64}) {
-    const auto s = test::runModel("models/paper/axially_moving_beam.xml", {{"v0", "0"}, {"n1", std::to_string(n)}, {"n2", std::to_string(n)}});
+    const auto s = test::runModel("models/paper/axially_moving_beam.xml",
+                                  {{"v0", "0"}, {"n1", std::to_string(n)}, {"n2", std::to_string(n)}});
     const auto g = test::runModel("models/benchmarks/axially_moving_beam_gebt.xml", {{"n", std::to_string(2 * n)}});
     const auto us = s.col("mid.u2"), ug = g.col("mid.u2");
     ASSERT_EQ(us.size(), ug.size());
@@ -32,9 +33,10 @@ TEST(AxiallyMovingBeam, AtRestAgreesWithAConventionalPrestrainedBeam) {
     prevS = us;
     prevG = ug;
   }
-  std::printf("[table] moving beam v0=0 max |u2_SBF - u2_GEBT| (n per half 16,32,64): %.3e %.3e %.3e\n", diff[0], diff[1], diff[2]);
-  std::printf("[table] moving beam v0=0 change under refinement SBF %.3e %.3e, GEBT %.3e %.3e\n", sbfChange[0], sbfChange[1],
-              gebtChange[0], gebtChange[1]);
+  std::printf("[table] moving beam v0=0 max |u2_SBF - u2_GEBT| (n per half 16,32,64): %.3e %.3e %.3e\n", diff[0],
+              diff[1], diff[2]);
+  std::printf("[table] moving beam v0=0 change under refinement SBF %.3e %.3e, GEBT %.3e %.3e\n", sbfChange[0],
+              sbfChange[1], gebtChange[0], gebtChange[1]);
   EXPECT_LT(diff[2], diff[1]);
   EXPECT_LT(diff[1], diff[0]);
   EXPECT_LT(diff[2], 2e-3);  // of a 0.4 m lift
@@ -55,7 +57,8 @@ TEST(AxiallyMovingBeam, MidSpanAmplitudeGrowsWithTheTransportSpeed) {
       }
     amp.push_back(hi - lo);
   }
-  std::printf("[table] moving beam peak-to-peak mid-span deflection after the lift, v0=0,0.1,0.2: %.4f %.4f %.4f m\n", amp[0], amp[1], amp[2]);
+  std::printf("[table] moving beam peak-to-peak mid-span deflection after the lift, v0=0,0.1,0.2: %.4f %.4f %.4f m\n",
+              amp[0], amp[1], amp[2]);
   EXPECT_GT(amp[1], amp[0]);
   EXPECT_GT(amp[2], amp[1]);
 }
@@ -87,7 +90,8 @@ double fitFrequency(const std::vector<double>& t, const std::vector<double>& w, 
 }
 
 double stringFrequencyError(double v0, int n, unsigned omit = 0) {
-  Scene sc = test::loadModel("models/benchmarks/travelling_string.xml", {{"v0", std::to_string(v0)}, {"n", std::to_string(n)}});
+  Scene sc = test::loadModel("models/benchmarks/travelling_string.xml",
+                             {{"v0", std::to_string(v0)}, {"n", std::to_string(n)}});
   dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("beam")).setOmittedTerms(omit);
   const auto c = test::runLoaded(sc);
   const double EA = 100, eps0 = 0.1, rhoA = 1, D = 1;
@@ -101,7 +105,8 @@ TEST(TravellingString, FrequenciesMatchTheClassicalResultUpToHalfTheWaveSpeed) {
   for (double v0 : {0.0, 0.75, 1.5}) {
     std::vector<double> e;
     for (int n : {16, 32, 64}) e.push_back(stringFrequencyError(v0, n));
-    std::printf("[table] travelling string v0=%.2f relative frequency error n=16,32,64 per domain: %.2e %.2e %.2e\n", v0, e[0], e[1], e[2]);
+    std::printf("[table] travelling string v0=%.2f relative frequency error n=16,32,64 per domain: %.2e %.2e %.2e\n",
+                v0, e[0], e[1], e[2]);
     EXPECT_LT(std::abs(e[1]), 1e-3) << "v0=" << v0;
     for (int k : {1, 2}) {  // h²: the error falls by about 4 per refinement
       const double ratio = e[k - 1] / e[k];
@@ -113,7 +118,8 @@ TEST(TravellingString, FrequenciesMatchTheClassicalResultUpToHalfTheWaveSpeed) {
 
 TEST(TravellingString, DroppingTheGyroscopicTermsWouldBeCaught) {
   const double full = stringFrequencyError(1.5, 32), ablated = stringFrequencyError(1.5, 32, kOmitCoriolis);
-  std::printf("[table] travelling string v0=1.5: error %.2e with all terms, %.2e without (V-V^T), (W-W^T)\n", full, ablated);
+  std::printf("[table] travelling string v0=1.5: error %.2e with all terms, %.2e without (V-V^T), (W-W^T)\n", full,
+              ablated);
   EXPECT_GT(std::abs(ablated), 1e-2);  // several percent
   EXPECT_GT(std::abs(ablated), 30 * std::abs(full));
 }

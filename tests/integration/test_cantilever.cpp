@@ -16,7 +16,8 @@ struct TipError {
 };
 
 double tipError(double k, int n, const test::ElasticaTip& ref) {
-  const auto c = test::runModel("models/benchmarks/cantilever_tip_load.xml", {{"k", std::to_string(k)}, {"n", std::to_string(n)}});
+  const auto c =
+      test::runModel("models/benchmarks/cantilever_tip_load.xml", {{"k", std::to_string(k)}, {"n", std::to_string(n)}});
   EXPECT_EQ(c.size(), 1u) << "a static run writes one row";
   return std::max({std::abs(c.col("tip.u1")[0] - ref.u1), std::abs(c.col("tip.u2")[0] - ref.u2),
                    std::abs(c.col("tip.theta")[0] - ref.theta)});
@@ -36,8 +37,9 @@ TEST_P(CantileverLoad, ConvergesQuadraticallyToTheElastica) {
   const auto ref = test::shootElastica(1, 1e4, 1e4, 1, 0, -k);
   std::vector<double> err;
   for (int n : {8, 16, 32, 64}) err.push_back(tipError(k, n, ref));
-  std::printf("[table] cantilever PL2/EI=%g ref u1=%.8f u2=%.8f theta=%.8f | max tip error n=8,16,32,64: %.3e %.3e %.3e %.3e\n",
-              k, ref.u1, ref.u2, ref.theta, err[0], err[1], err[2], err[3]);
+  std::printf(
+      "[table] cantilever PL2/EI=%g ref u1=%.8f u2=%.8f theta=%.8f | max tip error n=8,16,32,64: %.3e %.3e %.3e %.3e\n",
+      k, ref.u1, ref.u2, ref.theta, err[0], err[1], err[2], err[3]);
   for (std::size_t i = 1; i < err.size(); ++i) {
     const double order = std::log2(err[i - 1] / err[i]);
     EXPECT_GT(order, 1.8) << "k=" << k << " refinement " << i;

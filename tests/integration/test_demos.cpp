@@ -23,7 +23,8 @@ TEST(Demos, RotatingDeploymentDeploysAndLagsBehindTheRotation) {
 
 TEST(Demos, VehicleCrossesTheBridgeOnItsSuspension) {
   const auto c = test::runModel("models/demos/vehicle_bridge.xml");
-  const auto t = c.col("t"), lam = c.col("contact.lambda_transverse"), f = c.col("suspension.force"), x = c.col("vehicle.x");
+  const auto t = c.col("t"), lam = c.col("contact.lambda_transverse"), f = c.col("suspension.force"),
+             x = c.col("vehicle.x");
   ASSERT_NEAR(x.back(), 9.0, 1e-9);
   // At rest the wheel carries vehicle and wheel weight, (100 + 1) · 9.81 N.
   EXPECT_NEAR(lam.front(), 101 * 9.81, 1e-6);

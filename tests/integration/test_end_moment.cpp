@@ -19,7 +19,8 @@ struct Tip {
 };
 
 Tip run(double m, int n) {
-  const auto c = test::runModel("models/benchmarks/cantilever_end_moment.xml", {{"m", std::to_string(m)}, {"n", std::to_string(n)}});
+  const auto c = test::runModel("models/benchmarks/cantilever_end_moment.xml",
+                                {{"m", std::to_string(m)}, {"n", std::to_string(n)}});
   return {c.col("tip.u1")[0], c.col("tip.u2")[0], c.col("tip.theta")[0]};
 }
 
@@ -54,7 +55,8 @@ TEST(EndMoment, TipConvergesAtSecondOrderToTheClosedForm) {
       const Tip t = run(m, n);
       err.push_back(std::hypot(t.u1 - exact.u1, t.u2 - exact.u2));
     }
-    std::printf("[table] end moment m=%g tip position error n=8,16,32,64: %.3e %.3e %.3e %.3e\n", m, err[0], err[1], err[2], err[3]);
+    std::printf("[table] end moment m=%g tip position error n=8,16,32,64: %.3e %.3e %.3e %.3e\n", m, err[0], err[1],
+                err[2], err[3]);
     for (std::size_t i = 1; i < err.size(); ++i) EXPECT_NEAR(std::log2(err[i - 1] / err[i]), 2.0, 0.05);
   }
 }

@@ -24,8 +24,14 @@ struct Bridge {
     for (int n = 1; n <= modes; ++n) {
       const double k = n * M_PI / L, om = k * k * std::sqrt(EI / rhoA), Om = k * v, ph = k * x0;
       const double A = 2 * P / (rhoA * L) / (om * om - Om * Om);
-      auto q = [&](double s) { return A * (std::sin(Om * s + ph) - std::sin(ph) * std::cos(om * s) - Om / om * std::cos(ph) * std::sin(om * s)); };
-      auto qd = [&](double s) { return A * (Om * std::cos(Om * s + ph) + om * std::sin(ph) * std::sin(om * s) - Om * std::cos(ph) * std::cos(om * s)); };
+      auto q = [&](double s) {
+        return A *
+               (std::sin(Om * s + ph) - std::sin(ph) * std::cos(om * s) - Om / om * std::cos(ph) * std::sin(om * s));
+      };
+      auto qd = [&](double s) {
+        return A * (Om * std::cos(Om * s + ph) + om * std::sin(ph) * std::sin(om * s) -
+                    Om * std::cos(ph) * std::cos(om * s));
+      };
       double qn;
       if (t <= t1()) {
         qn = q(t);
@@ -44,7 +50,8 @@ struct Compare {
 };
 
 Compare compare(double v, int n) {
-  const auto c = test::runModel("models/benchmarks/moving_load_bridge.xml", {{"v", std::to_string(v)}, {"n", std::to_string(n)}});
+  const auto c =
+      test::runModel("models/benchmarks/moving_load_bridge.xml", {{"v", std::to_string(v)}, {"n", std::to_string(n)}});
   Bridge b;
   b.v = v;
   const auto t = c.col("t"), w = c.col("mid.u2");
@@ -78,7 +85,8 @@ TEST(MovingLoad, MidSpanHistoryConvergesToTheModalSolution) {
     const Compare c = compare(20, n);
     err.push_back(c.maxError / c.maxExact);
   }
-  std::printf("[table] moving load v=20 m/s: max |w_FE - w_modal| / max |w| at mid-span, n=32,64,128: %.3e %.3e %.3e\n", err[0], err[1], err[2]);
+  std::printf("[table] moving load v=20 m/s: max |w_FE - w_modal| / max |w| at mid-span, n=32,64,128: %.3e %.3e %.3e\n",
+              err[0], err[1], err[2]);
   EXPECT_LT(err[1], err[0]);
   EXPECT_LT(err[2], err[1]);
   EXPECT_LT(err[1], 2e-2);
@@ -88,7 +96,8 @@ TEST(MovingLoad, DynamicAmplificationAtSeveralSpeeds) {
   const double wStatic = 1000.0 * 1000.0 / (48 * 1e6);  // P L³ / (48 EI)
   for (double v : {10.0, 20.0, 40.0}) {
     const Compare c = compare(v, 64);
-    std::printf("[table] moving load v=%g m/s: dynamic amplification FE %.4f, modal %.4f\n", v, c.maxFe / wStatic, c.maxExact / wStatic);
+    std::printf("[table] moving load v=%g m/s: dynamic amplification FE %.4f, modal %.4f\n", v, c.maxFe / wStatic,
+                c.maxExact / wStatic);
     EXPECT_NEAR(c.maxFe / c.maxExact, 1.0, 1e-2) << "v=" << v;
   }
 }

@@ -9,7 +9,9 @@
 namespace slidebeam {
 namespace {
 
-bool have(const char* exe) { return std::system((std::string("command -v ") + exe + " > /dev/null 2>&1").c_str()) == 0; }
+bool have(const char* exe) {
+  return std::system((std::string("command -v ") + exe + " > /dev/null 2>&1").c_str()) == 0;
+}
 
 TEST(Render, PvbatchRendersFrameAndOverlayToPng) {
   if (!have("pvbatch") || !have("xvfb-run")) GTEST_SKIP() << "pvbatch or xvfb-run not installed";
@@ -18,7 +20,8 @@ TEST(Render, PvbatchRendersFrameAndOverlayToPng) {
   const std::string pvd = dir + "/sliding_spaghetti.pvd", script = test::sourcePath("tools/render.py");
   for (const std::string& mode : {std::string("--frame 0 --color N"), std::string("--overlay --every 2")}) {
     const std::string png = dir + "/r" + std::to_string(mode.size()) + ".png";
-    const std::string cmd = "xvfb-run -a pvbatch " + script + " " + pvd + " " + mode + " -o " + png + " > " + dir + "/render.log 2>&1";
+    const std::string cmd =
+        "xvfb-run -a pvbatch " + script + " " + pvd + " " + mode + " -o " + png + " > " + dir + "/render.log 2>&1";
     // xvfb-run -a occasionally loses the race for a free display: one retry.
     if (std::system(cmd.c_str()) != 0) ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     ASSERT_TRUE(std::filesystem::exists(png));

@@ -58,8 +58,8 @@ TEST(RigidBodies, PendulumPeriodAndEnergy) {
     double dE = 0;
     for (std::size_t i = 0; i < kin.size(); ++i) dE = std::max(dE, std::abs(kin[i] - wl[i]));
     const double E = m * g * d * (1 - std::cos(theta0));
-    std::printf("[table] pendulum theta0=%.1f: period %.6f s, exact %.6f s, relative error %.2e; max |dE|/E %.2e\n", theta0, T, exact,
-                T / exact - 1, dE / E);
+    std::printf("[table] pendulum theta0=%.1f: period %.6f s, exact %.6f s, relative error %.2e; max |dE|/E %.2e\n",
+                theta0, T, exact, T / exact - 1, dE / E);
     EXPECT_NEAR(T / exact, 1.0, 1e-4);
     // dt study at θ0 = 0.5 (dt = 1e-3, 5e-4, 2.5e-4): 1.2e-5, 3.1e-5, 1.2e-5, a floor
     // from generalized-α's small dissipation, not a dt trend (docs/validation.md).
@@ -85,7 +85,8 @@ TEST(RigidBodies, FreeBodyWithBeamConservesMomentum) {
     dpy = std::max(dpy, std::abs(py[i] - py[0]));
     dL = std::max(dL, std::abs(L[i] - L[0]));
   }
-  std::printf("[table] free body + beam: p0 = (%.6f, %.6f), L0 = %.6f; max drift |px| %.2e |py| %.2e |L| %.2e\n", px[0], py[0], L[0], dpx, dpy, dL);
+  std::printf("[table] free body + beam: p0 = (%.6f, %.6f), L0 = %.6f; max drift |px| %.2e |py| %.2e |L| %.2e\n", px[0],
+              py[0], L[0], dpx, dpy, dL);
   // Internal forces cancel in every step, so the linear momentum is conserved by the
   // time integrator up to the Newton tolerance; the angular momentum up to O(dt²).
   EXPECT_LT(dpx, 1e-8 * std::abs(px[0]) + 1e-9);
@@ -100,9 +101,11 @@ const std::string kGuideGround =
 
 std::string spaghettiOnBody(const std::string& bodyMotion, const std::string& tip, const std::string& initial) {
   std::string s = slurp("models/paper/sliding_spaghetti.xml");
-  s = replaced(s, kGuideGround, R"(<rigidBody name="frame" m="1" J="1"/>)" + bodyMotion +
-                                    R"(<prismaticGuide name="guide" beam="beam" domain="inside" body="frame" opening="1 0"
-                                       direction="1 0" openingTerm="opening_term"/>)" + initial);
+  s = replaced(s, kGuideGround,
+               R"(<rigidBody name="frame" m="1" J="1"/>)" + bodyMotion +
+                   R"(<prismaticGuide name="guide" beam="beam" domain="inside" body="frame" opening="1 0"
+                                       direction="1 0" openingTerm="opening_term"/>)" +
+                   initial);
   if (!tip.empty()) {
     const auto a = s.find("<prescribe name=\"tip_motion\"");
     const auto b = s.find("/>", a) + 2;
@@ -112,8 +115,9 @@ std::string spaghettiOnBody(const std::string& bodyMotion, const std::string& ti
 }
 
 TEST(RigidBodies, GuideOnABodyHeldStillReproducesTheGroundGuide) {
-  const std::string ground = replaced(slurp("models/paper/sliding_spaghetti.xml"), R"(<parameter name="tEnd" value="4"/>)",
-                                      R"(<parameter name="tEnd" value="1.5"/>)");
+  const std::string ground =
+      replaced(slurp("models/paper/sliding_spaghetti.xml"), R"(<parameter name="tEnd" value="4"/>)",
+               R"(<parameter name="tEnd" value="1.5"/>)");
   const auto a = runText(ground);
   const auto b = runText(spaghettiOnBody(R"(<fix body="frame" coordinates="x y phi"/>)", "", ""));
   ASSERT_EQ(a.size(), b.size());
@@ -128,15 +132,18 @@ TEST(RigidBodies, GuideOnABodyHeldStillReproducesTheGroundGuide) {
 TEST(RigidBodies, GuideOnATranslatingBodyIsGalileanInvariant) {
   const double V = 0.7;
   const std::string v = std::to_string(V);
-  const auto ground = runText(replaced(slurp("models/paper/sliding_spaghetti.xml"), R"(<parameter name="tEnd" value="4"/>)",
-                                       R"(<parameter name="tEnd" value="1.5"/>)"));
+  const auto ground =
+      runText(replaced(slurp("models/paper/sliding_spaghetti.xml"), R"(<parameter name="tEnd" value="4"/>)",
+                       R"(<parameter name="tEnd" value="1.5"/>)"));
   // The guide moves at V; the pull is relative to it; the beam starts moving with it.
-  const auto moving = runText(spaghettiOnBody(
-      "<prescribe body=\"frame\" coordinate=\"x\" value=\"" + v + "*t\" velocity=\"" + v + "\" acceleration=\"0\"/>"
-      "<fix body=\"frame\" coordinates=\"y phi\"/>",
-      "<prescribe name=\"tip_motion\" beam=\"beam\" xi=\"0\" coordinate=\"u1\" initialRate=\"" + v + "\"\n"
-      "             acceleration=\"t &lt; T/2 ? -2*a0*t/T : (t &lt; T ? -2*a0*(1 - t/T) : 0)\"/>",
-      "<initial beam=\"beam\" u1dot=\"" + v + "\"/>"));
+  const auto moving = runText(
+      spaghettiOnBody("<prescribe body=\"frame\" coordinate=\"x\" value=\"" + v + "*t\" velocity=\"" + v +
+                          "\" acceleration=\"0\"/>"
+                          "<fix body=\"frame\" coordinates=\"y phi\"/>",
+                      "<prescribe name=\"tip_motion\" beam=\"beam\" xi=\"0\" coordinate=\"u1\" initialRate=\"" + v +
+                          "\"\n"
+                          "             acceleration=\"t &lt; T/2 ? -2*a0*t/T : (t &lt; T ? -2*a0*(1 - t/T) : 0)\"/>",
+                      "<initial beam=\"beam\" u1dot=\"" + v + "\"/>"));
   ASSERT_EQ(ground.size(), moving.size());
   const auto t = ground.col("t");
   const auto u1 = ground.col("tip.u1"), u2 = ground.col("tip.u2"), X = ground.col("opening.X");
@@ -144,7 +151,8 @@ TEST(RigidBodies, GuideOnATranslatingBodyIsGalileanInvariant) {
   double d = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
     d = std::max({d, std::abs(m1[i] - V * t[i] - u1[i]), std::abs(m2[i] - u2[i]), std::abs(mX[i] - X[i])});
-  std::printf("[table] spaghetti in a frame translating at %.1f m/s: max difference from the ground guide %.2e m\n", V, d);
+  std::printf("[table] spaghetti in a frame translating at %.1f m/s: max difference from the ground guide %.2e m\n", V,
+              d);
   // The same equations in a moving frame: equal up to the Newton tolerance per step.
   EXPECT_LT(d, 1e-7);
 }
@@ -159,7 +167,9 @@ TEST(RigidBodies, SpinUpStaysBoundedAndSmall) {
     xdev = std::max(xdev, std::abs(x[i] - 10.0));
     if (t[i] > 20) late = std::max(late, std::abs(y[i]));
   }
-  std::printf("[table] spin-up: max |tip deflection| in the hub frame %.4f m, after t = 20 s %.4f m, max axial %.4f m\n", ymax, late, xdev);
+  std::printf(
+      "[table] spin-up: max |tip deflection| in the hub frame %.4f m, after t = 20 s %.4f m, max axial %.4f m\n", ymax,
+      late, xdev);
   EXPECT_LT(ymax, 0.1 * 10);  // small relative to L
   EXPECT_GT(ymax, 0.3);       // the lag during the spin-up (about 0.5 m)
   EXPECT_LT(late, 0.05);      // small oscillations after the manoeuvre

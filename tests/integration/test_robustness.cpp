@@ -11,13 +11,13 @@
 #include <fstream>
 #include <thread>
 
+#include "constraints/prescribed_coordinates.h"
 #include "core/errors.h"
+#include "elements/beam_ge2d.h"
 #include "output/vtk_reader.h"
+#include "solvers/time_integrator.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"
-#include "constraints/prescribed_coordinates.h"
-#include "elements/beam_ge2d.h"
-#include "solvers/time_integrator.h"
 
 namespace slidebeam {
 namespace {
@@ -29,8 +29,8 @@ struct CliResult {
 
 CliResult runCli(const std::string& scene, const std::string& args = "") {
   const std::string dir = test::tempDir("sb-rob");
-  const std::string cmd = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam run " + scene + " --quiet --out " + dir + " " + args +
-                          " 2> " + dir + "/err.txt";
+  const std::string cmd = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam run " + scene + " --quiet --out " + dir +
+                          " " + args + " 2> " + dir + "/err.txt";
   const int s = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {
     std::ifstream f(p);
@@ -45,7 +45,8 @@ std::string writeScene(const std::string& xml) {
   return p;
 }
 
-const std::string kCantilever = R"(<beam name="b" start="0 0" end="1 0" elements="8" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>)";
+const std::string kCantilever =
+    R"(<beam name="b" start="0 0" end="1 0" elements="8" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>)";
 
 TEST(Robustness, NewtonFailureNamesTimeResidualAndEquation) {
   // A huge sudden tip load with at most two Newton iterations cannot converge.
@@ -77,7 +78,8 @@ TEST(Robustness, StepHalvingIsTriedBeforeGivingUp) {
 }
 
 TEST(Robustness, SingularMatrixNamesTheUnconstrainedCoordinate) {
-  const auto r = runCli(writeScene("<scene>" + kCantilever + R"(<pointLoad beam="b" xi="1" F2="-1"/><static/></scene>)"));
+  const auto r =
+      runCli(writeScene("<scene>" + kCantilever + R"(<pointLoad beam="b" xi="1" F2="-1"/><static/></scene>)"));
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("singular"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("unconstrained: beam 'b' node"), std::string::npos) << r.err;
@@ -109,7 +111,8 @@ TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
 }
 
 TEST(Robustness, CollapsingDomainStops) {
-  const auto r = runCli(test::sourcePath("models/paper/sliding_spaghetti.xml"), "--set n_in=2 --set n_out=10 --set tEnd=7");
+  const auto r =
+      runCli(test::sourcePath("models/paper/sliding_spaghetti.xml"), "--set n_in=2 --set n_out=10 --set tEnd=7");
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("domain 'outside' collapsed"), std::string::npos) << r.err;
   EXPECT_NE(r.runJson.find("\"status\": \"failed\""), std::string::npos);
@@ -135,7 +138,8 @@ class NanInjector final : public Component {
 TEST(Robustness, NaNInTheResidualIsNeverWrittenAsAResult) {
   // Scenes are finalized on load: build the system by hand to add the injector.
   System sys;
-  auto& beam = sys.add(std::make_unique<BeamGE2D>("b", BeamSection{1e4, 1e4, 1, 1, 1e-3}, BeamGE2D::mesh({0, 0}, {1, 0}, 4, 0), sys.dofs()));
+  auto& beam = sys.add(std::make_unique<BeamGE2D>("b", BeamSection{1e4, 1e4, 1, 1, 1e-3},
+                                                  BeamGE2D::mesh({0, 0}, {1, 0}, 4, 0), sys.dofs()));
   std::vector<PrescribedCoordinates::Item> items;
   for (int c = 0; c < 3; ++c) items.push_back({beam.coord(0, c), std::make_shared<ConstantFunction>(0.0), "c"});
   sys.add(std::make_unique<PrescribedCoordinates>("clamp", items));
@@ -167,7 +171,8 @@ TEST(Robustness, InterruptedRunFinishesTheStepAndLeavesReadableOutput) {
     const std::string scene = test::sourcePath("models/paper/sliding_spaghetti.xml");
     freopen("/dev/null", "w", stderr);
     freopen("/dev/null", "w", stdout);
-    execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "--out", dir.c_str(), "--set", "dt=2.5e-4", "--set", "tEnd=40", nullptr);
+    execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "--out", dir.c_str(), "--set", "dt=2.5e-4", "--set",
+          "tEnd=40", nullptr);
     _exit(99);
   }
   // Wait until the run has written a few frames, then interrupt it.

@@ -28,7 +28,8 @@ Vib vibration(const test::Csv& c, double a, double b) {
   const auto t = c.col("t"), u = c.col("tip.u2");
   std::vector<double> acc;
   for (std::size_t i = 1; i + 1 < t.size(); ++i)
-    if (t[i] >= a && t[i] <= b) acc.push_back((u[i + 1] - 2 * u[i] + u[i - 1]) / ((t[i + 1] - t[i]) * (t[i] - t[i - 1])));
+    if (t[i] >= a && t[i] <= b)
+      acc.push_back((u[i + 1] - 2 * u[i] + u[i - 1]) / ((t[i + 1] - t[i]) * (t[i] - t[i - 1])));
   const double mean = std::accumulate(acc.begin(), acc.end(), 0.0) / acc.size();
   Vib v{0, 0};
   for (std::size_t i = 1; i < acc.size(); ++i) v.crossings += ((acc[i] - mean) * (acc[i - 1] - mean) < 0);
@@ -55,8 +56,10 @@ TEST(SpaghettiDynamic, RunsToFourSecondsAndRetrievesTheBeam) {
 
 TEST(SpaghettiDynamic, TipVibrationGrowsInFrequencyAndAmplitude) {
   const Vib first = vibration(baseRun(), 0.0, 1.0), last = vibration(baseRun(), 3.0, 4.0);
-  std::printf("[table] spaghetti tip acceleration: first second %d zero crossings (max %.3g m/s2), last second %d (max %.3g m/s2)\n",
-              first.crossings, first.amplitude, last.crossings, last.amplitude);
+  std::printf(
+      "[table] spaghetti tip acceleration: first second %d zero crossings (max %.3g m/s2), last second %d (max %.3g "
+      "m/s2)\n",
+      first.crossings, first.amplitude, last.crossings, last.amplitude);
   EXPECT_GT(last.crossings, first.crossings);
   EXPECT_GT(last.amplitude, 5 * first.amplitude);
 }
@@ -67,7 +70,8 @@ TEST(SpaghettiDynamic, HalvingTheTimeStepChangesLittle) {
   const auto u1 = c.col("tip.u1"), u2 = c.col("tip.u2"), g1 = f.col("tip.u1"), g2 = f.col("tip.u2");
   ASSERT_EQ(f.size(), 2 * c.size() - 1);
   double d = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) d = std::max({d, std::abs(u1[i] - g1[2 * i]), std::abs(u2[i] - g2[2 * i])});
+  for (std::size_t i = 0; i < c.size(); ++i)
+    d = std::max({d, std::abs(u1[i] - g1[2 * i]), std::abs(u2[i] - g2[2 * i])});
   std::printf("[table] spaghetti max tip difference dt=5e-4 vs 2.5e-4: %.3e m\n", d);
   // Measured 3.2e-6 m: the trapezoidal rule is second order, so this difference is 3/4 of
   // the time-discretization error at dt = 5e-4 (docs/validation.md).
@@ -93,8 +97,10 @@ Balance energyBalance(const char* term) {
 
 TEST(SpaghettiDynamic, EnergyBalanceCloses) {
   const Balance with = energyBalance("1"), without = energyBalance("0");
-  std::printf("[table] spaghetti energy: term=1 W_tip=%.2f J W_guide=%.2f J max|balance|/scale=%.2e; term=0 W_tip=%.2f J max|balance|/scale=%.2e\n",
-              with.wTip, with.wGuide, with.error / with.scale, without.wTip, without.error / without.scale);
+  std::printf(
+      "[table] spaghetti energy: term=1 W_tip=%.2f J W_guide=%.2f J max|balance|/scale=%.2e; term=0 W_tip=%.2f J "
+      "max|balance|/scale=%.2e\n",
+      with.wTip, with.wGuide, with.error / with.scale, without.wTip, without.error / without.scale);
   // E(t) − E(0) = W_tip + W_guide (+ the weight's work) with the term; W_guide ≈ 760 J.
   EXPECT_LT(with.error / with.scale, 1e-5);
   EXPECT_NEAR(with.wGuide, 760.0, 30.0);

@@ -16,10 +16,10 @@ struct Result {
 };
 
 Result solve(int n, int term, std::string* dir = nullptr) {
-  const auto c = test::runModel("models/paper/sliding_spaghetti_static.xml",
-                                {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(5 * n / 6)},
-                                 {"opening_term", std::to_string(term)}},
-                                dir);
+  const auto c = test::runModel(
+      "models/paper/sliding_spaghetti_static.xml",
+      {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(5 * n / 6)}, {"opening_term", std::to_string(term)}},
+      dir);
   EXPECT_EQ(c.size(), 1u);
   return {c.col("tip.u1")[0], c.col("tip.u2")[0], c.col("opening.X")[0], c.col("guide.lambda_axial")[0]};
 }
@@ -31,11 +31,12 @@ TEST(SpaghettiStatic, ConvergesMonotonicallyToThePaperWithTheOpeningTerm) {
   double prev1 = 1e9, prev2 = 1e9, prevL = 1e9;
   for (int n : kMeshes) {
     const Result r = solve(n, 1);
-    std::printf("[table] spaghetti static n=%d term=1: u1=%.6f u2=%.6f X2=%.8f lambda_axial=%.4f\n", n, r.u1, r.u2, r.X, r.lambdaAxial);
+    std::printf("[table] spaghetti static n=%d term=1: u1=%.6f u2=%.6f X2=%.8f lambda_axial=%.4f\n", n, r.u1, r.u2, r.X,
+                r.lambdaAxial);
     const double e1 = r.u1 - r1, e2 = r.u2 - r2;
     EXPECT_LT(std::abs(e1), prev1) << n;  // monotone: errors shrink ...
     EXPECT_LT(std::abs(e2), prev2) << n;
-    EXPECT_LT(e1, 2e-6) << n;             // ... from one side (below the limit)
+    EXPECT_LT(e1, 2e-6) << n;  // ... from one side (below the limit)
     EXPECT_LT(e2, 2e-6) << n;
     // The guide's axial reaction vanishes under refinement: its reaction is transverse.
     EXPECT_LT(std::abs(r.lambdaAxial), prevL) << n;
@@ -54,7 +55,8 @@ TEST(SpaghettiStatic, ConvergesMonotonicallyToThePaperWithTheOpeningTerm) {
 TEST(SpaghettiStatic, WithoutTheOpeningTermTheGuideExertsTheEshelbyForce) {
   for (int n : kMeshes) {
     const Result r = solve(n, 0);
-    std::printf("[table] spaghetti static n=%d term=0: u1=%.6f u2=%.6f lambda_axial=%.4f\n", n, r.u1, r.u2, r.lambdaAxial);
+    std::printf("[table] spaghetti static n=%d term=0: u1=%.6f u2=%.6f lambda_axial=%.4f\n", n, r.u1, r.u2,
+                r.lambdaAxial);
     // ≈ M²/(2 EI) with M ≈ −2302 N m at the opening: 429 N on every mesh (≥ 24 elements).
     if (n >= 24) EXPECT_NEAR(-r.lambdaAxial, 429.0, 2.0) << n;
     if (n == 600) {

@@ -23,7 +23,9 @@ Y integrate(double M0, double L, double EA, double GA, double EI, double Fx, dou
   Y s{0, 0, 0, M0};
   const double h = L / n;
   for (int i = 0; i < n; ++i) {
-    auto add = [](const Y& a, const Y& b, double f) { return Y{a[0] + f * b[0], a[1] + f * b[1], a[2] + f * b[2], a[3] + f * b[3]}; };
+    auto add = [](const Y& a, const Y& b, double f) {
+      return Y{a[0] + f * b[0], a[1] + f * b[1], a[2] + f * b[2], a[3] + f * b[3]};
+    };
     const Y k1 = rhs(s, EA, GA, EI, Fx, Fy), k2 = rhs(add(s, k1, h / 2), EA, GA, EI, Fx, Fy),
             k3 = rhs(add(s, k2, h / 2), EA, GA, EI, Fx, Fy), k4 = rhs(add(s, k3, h), EA, GA, EI, Fx, Fy);
     for (int j = 0; j < 4; ++j) s[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "scene/standard_tags.h"
 #include "apps/run.h"
+#include "scene/standard_tags.h"
 
 namespace slidebeam::test {
 
@@ -35,7 +35,8 @@ Csv readCsv(const std::string& path) {
   while (std::getline(f, line)) {
     std::vector<double> r;
     std::stringstream ls(line);
-    while (std::getline(ls, cell, ',')) r.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
+    while (std::getline(ls, cell, ','))
+      r.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
     while (r.size() < c.header.size()) r.push_back(std::numeric_limits<double>::quiet_NaN());
     c.rows.push_back(r);
   }

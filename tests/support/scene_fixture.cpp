@@ -1,7 +1,7 @@
 #include "tests/support/scene_fixture.h"
 
-#include "scene/standard_tags.h"
 #include "core/errors.h"
+#include "scene/standard_tags.h"
 
 namespace slidebeam::test {
 

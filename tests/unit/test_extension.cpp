@@ -51,8 +51,8 @@ TEST(Extension, GroundSpringRunsFromCpp) {
   Model m;
   auto& mass = m.add<PointMass2D>("m", 2.0, 1.0, 0.0);
   auto& spring = m.add<GroundSpring>("s", mass.coord(0), 800.0, 1.0);
-  m.add<PrescribedCoordinates>("fix_y", std::vector<PrescribedCoordinates::Item>{
-                                            {mass.coord(1), std::make_shared<ConstantFunction>(0.0), "y"}});
+  m.add<PrescribedCoordinates>(
+      "fix_y", std::vector<PrescribedCoordinates::Item>{{mass.coord(1), std::make_shared<ConstantFunction>(0.0), "y"}});
   m.add<NodalLoad>("F", std::vector<CoordId>{mass.coord(0)}, std::vector<double>{40.0}, nullptr);
   m.addSensor<ReactionSensor>("m", spring, spring.defaultReactionFields());
   m.addStatic();

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scene/standard_tags.h"
 #include "core/errors.h"
+#include "scene/standard_tags.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"
 

@@ -36,7 +36,8 @@ class CubicProblem final : public NonlinearProblem {
   }
   const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
     for (int j = 0; j < n_; ++j)
-      for (int k = J_.colPtr[j]; k < J_.colPtr[j + 1]; ++k) J_.values[k] = J_.rowIdx[k] == j ? 2 + 3 * c_ * x[j] * x[j] : -1.0;
+      for (int k = J_.colPtr[j]; k < J_.colPtr[j + 1]; ++k)
+        J_.values[k] = J_.rowIdx[k] == j ? 2 + 3 * c_ * x[j] * x[j] : -1.0;
     return J_;
   }
   Eigen::VectorXd solution;

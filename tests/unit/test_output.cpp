@@ -31,7 +31,8 @@ TEST(Output, StaticRunWritesOneRowWithTwelveDigits) {
 }
 
 TEST(Output, StaticThenDynamicNeverRepeatsTime) {
-  const auto c = test::runModel("models/paper/sliding_spaghetti.xml", {{"n_in", "2"}, {"n_out", "10"}, {"tEnd", "0.01"}});
+  const auto c =
+      test::runModel("models/paper/sliding_spaghetti.xml", {{"n_in", "2"}, {"n_out", "10"}, {"tEnd", "0.01"}});
   const auto t = c.col("t");
   ASSERT_EQ(t.size(), 21u);  // the static state at t = 0, then 20 steps
   for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GT(t[i], t[i - 1]);

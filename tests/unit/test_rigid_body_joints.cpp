@@ -25,10 +25,11 @@ const char* kBodies = R"(
 
 TEST(RigidBodiesAndJoints, RevoluteRigidPrismaticTangents) {
   for (const char* type : {"revolute", "rigid", "prismatic"}) {
-    const std::string xml = std::string("<scene>") + kBodies +
-                            "<joint type=\"" + type + "\" body1=\"a\" point1=\"0.3 0.1\" angle1=\"0.2\" body2=\"b\" point2=\"-0.2 0.4\"/>" +
-                            "<joint type=\"" + type + "\" body1=\"b\" point1=\"0.1 0\" beam2=\"g\" xi2=\"0\" point2=\"0.1 0.05\"/>" +
-                            "<joint type=\"" + type + "\" point1=\"0.2 0.3\" angle1=\"0.5\" body2=\"a\"/><static/></scene>";
+    const std::string xml =
+        std::string("<scene>") + kBodies + "<joint type=\"" + type +
+        "\" body1=\"a\" point1=\"0.3 0.1\" angle1=\"0.2\" body2=\"b\" point2=\"-0.2 0.4\"/>" + "<joint type=\"" + type +
+        "\" body1=\"b\" point1=\"0.1 0\" beam2=\"g\" xi2=\"0\" point2=\"0.1 0.05\"/>" + "<joint type=\"" + type +
+        "\" point1=\"0.2 0.3\" angle1=\"0.5\" body2=\"a\"/><static/></scene>";
     expectExactTangents(xml, 3);
   }
 }

@@ -17,7 +17,8 @@ using test::sceneError;
 std::string wrap(const std::string& body) {
   return "<scene>\n<parameter name=\"n\" value=\"4\"/>\n" + body + "\n<static/>\n</scene>";
 }
-const std::string kBeam = R"(<beam name="b" start="0 0" end="1 0" elements="n" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>)";
+const std::string kBeam =
+    R"(<beam name="b" start="0 0" end="1 0" elements="n" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>)";
 
 void expectError(const std::string& xml, const std::vector<std::string>& parts, const Overrides& o = {}) {
   const std::string e = sceneError(xml, o);
@@ -28,15 +29,18 @@ void expectError(const std::string& xml, const std::vector<std::string>& parts, 
 TEST(SceneLoader, MalformedXml) { expectError("<scene>\n<beam name=\"b\"\n</scene>", {"test.xml:", "malformed XML"}); }
 
 TEST(SceneLoader, UnknownTagWithSuggestion) {
-  expectError(wrap("<slidingbeam name=\"x\"/>"), {"test.xml:3:", "unknown element <slidingbeam>", "did you mean <slidingBeam>"});
+  expectError(wrap("<slidingbeam name=\"x\"/>"),
+              {"test.xml:3:", "unknown element <slidingbeam>", "did you mean <slidingBeam>"});
 }
 
 TEST(SceneLoader, UnknownAttributeWithSuggestion) {
-  expectError(wrap(R"(<beam name="b" start="0 0" end="1 0" elements="4" sweeep="1" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/>)"),
-              {"test.xml:3: <beam> 'b': attribute 'sweeep': unknown attribute", "did you mean 'sweep'"});
+  expectError(
+      wrap(R"(<beam name="b" start="0 0" end="1 0" elements="4" sweeep="1" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/>)"),
+      {"test.xml:3: <beam> 'b': attribute 'sweeep': unknown attribute", "did you mean 'sweep'"});
   // A misspelt required attribute is pointed at from the missing one.
-  expectError(wrap(R"(<beam name="b" start="0 0" end="1 0" elemnts="4" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/>)"),
-              {"test.xml:3: <beam> 'b': attribute 'elements': required attribute is missing", "is 'elemnts' a misspelling"});
+  expectError(
+      wrap(R"(<beam name="b" start="0 0" end="1 0" elemnts="4" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/>)"),
+      {"test.xml:3: <beam> 'b': attribute 'elements': required attribute is missing", "is 'elemnts' a misspelling"});
 }
 
 TEST(SceneLoader, MissingRequiredAttribute) {
@@ -68,7 +72,8 @@ TEST(SceneLoader, NonFiniteAndNonPositiveValues) {
 TEST(SceneLoader, UndefinedAndWrongKindOfReference) {
   expectError(wrap(kBeam + "\n<fix beam=\"bb\" xi=\"0\" coordinates=\"u1\"/>"),
               {"test.xml:4: <fix>: attribute 'beam': no object named 'bb'", "did you mean 'b'"});
-  expectError(wrap(kBeam + "\n<section beam=\"b\" at=\"x.end\" x=\"1\"/>"), {"test.xml:4:", "'b' is a beam, not a slidingBeam"});
+  expectError(wrap(kBeam + "\n<section beam=\"b\" at=\"x.end\" x=\"1\"/>"),
+              {"test.xml:4:", "'b' is a beam, not a slidingBeam"});
 }
 
 TEST(SceneLoader, DuplicateNames) {
@@ -89,8 +94,9 @@ TEST(SceneLoader, OverridesReplaceParameterValues) {
 
 TEST(SceneLoader, SlidingBeamDomainErrors) {
   const std::string sec = R"(EA="1" GA="1" EI="1" rhoA="1" rhoI="1")";
-  expectError(wrap("<slidingBeam name=\"s\" " + sec + "><domain name=\"a\" length=\"0\" elements=\"2\"/></slidingBeam>"),
-              {"test.xml:3:", "<domain>", "attribute 'length'", "must be positive"});
+  expectError(
+      wrap("<slidingBeam name=\"s\" " + sec + "><domain name=\"a\" length=\"0\" elements=\"2\"/></slidingBeam>"),
+      {"test.xml:3:", "<domain>", "attribute 'length'", "must be positive"});
   expectError(wrap("<slidingBeam name=\"s\" " + sec + "><domain name=\"a\" length=\"1\" elements=\"2\" X0=\"0\"/>" +
                    "<domain name=\"b\" length=\"1\" elements=\"2\" X0=\"-1\"/></slidingBeam>"),
               {"test.xml:3: <slidingBeam> 's'", "X0 must increase"});
@@ -104,7 +110,8 @@ TEST(SceneLoader, SlidingBeamDomainErrors) {
               {"test.xml:3: <slidingBeam> 's': attribute 'length'", "add up to 3"});
   // A guide on a domain that is not at an end of the beam.
   expectError(wrap("<slidingBeam name=\"s\" " + sec + "><domain name=\"a\" length=\"1\" elements=\"2\"/>" +
-                   "<domain name=\"m\" length=\"1\" elements=\"2\"/><domain name=\"b\" length=\"1\" elements=\"2\"/></slidingBeam>\n" +
+                   "<domain name=\"m\" length=\"1\" elements=\"2\"/><domain name=\"b\" length=\"1\" "
+                   "elements=\"2\"/></slidingBeam>\n" +
                    "<prismaticGuide name=\"g\" beam=\"s\" domain=\"m\" opening=\"2 0\"/>"),
               {"test.xml:4: <prismaticGuide> 'g'", "must be the first or the last domain"});
   // A spatially fixed section at an outer boundary.
@@ -115,25 +122,30 @@ TEST(SceneLoader, SlidingBeamDomainErrors) {
 }
 
 TEST(SceneLoader, ExpressionErrorsInTimeFunctions) {
-  expectError(wrap(kBeam + "\n<pointLoad beam=\"b\" xi=\"1\" F2=\"1\" scale=\"sin(t\"/>"), {"test.xml:4:", "attribute 'scale'"});
-  expectError(wrap(kBeam + "\n<pointLoad beam=\"b\" xi=\"1\" F2=\"1\" scale=\"sin(tt)\"/>"), {"test.xml:4:", "unknown name 'tt'"});
+  expectError(wrap(kBeam + "\n<pointLoad beam=\"b\" xi=\"1\" F2=\"1\" scale=\"sin(t\"/>"),
+              {"test.xml:4:", "attribute 'scale'"});
+  expectError(wrap(kBeam + "\n<pointLoad beam=\"b\" xi=\"1\" F2=\"1\" scale=\"sin(tt)\"/>"),
+              {"test.xml:4:", "unknown name 'tt'"});
 }
 
 TEST(SceneLoader, PointOutsideTheBeam) {
-  expectError(wrap(kBeam + "\n<pointLoad beam=\"b\" xi=\"1.5\" F2=\"1\"/>"), {"test.xml:4:", "attribute 'xi'", "outside the beam"});
+  expectError(wrap(kBeam + "\n<pointLoad beam=\"b\" xi=\"1.5\" F2=\"1\"/>"),
+              {"test.xml:4:", "attribute 'xi'", "outside the beam"});
   expectError(wrap(kBeam + "\n<fix beam=\"b\" xi=\"0.3\" coordinates=\"u1\"/>"), {"test.xml:4:", "not a node"});
 }
 
 TEST(SceneLoader, SceneWithoutAnalysis) {
-  expectError(R"(<scene><beam name="b" start="0 0" end="1 0" elements="2" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/></scene>)",
-              {"no analysis"});
+  expectError(
+      R"(<scene><beam name="b" start="0 0" end="1 0" elements="2" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/></scene>)",
+      {"no analysis"});
 }
 
 // The program maps the error classes to exit codes and writes the message on stderr.
 TEST(SceneLoader, ProgramExitCodes) {
   const std::string dir = test::tempDir("sb-cli");
   const std::string bad = dir + "/bad.xml";
-  std::ofstream(bad) << wrap(R"(<beam name="b" start="0 0" end="1 0" elemnts="4" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/>)");
+  std::ofstream(bad) << wrap(
+      R"(<beam name="b" start="0 0" end="1 0" elemnts="4" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"/>)");
   const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam";
   auto status = [&](const std::string& args) {
     const int s = std::system((exe + " " + args + " > " + dir + "/out.txt 2> " + dir + "/err.txt").c_str());
@@ -142,12 +154,17 @@ TEST(SceneLoader, ProgramExitCodes) {
   EXPECT_EQ(status("check " + bad), 2);
   std::ifstream err(dir + "/err.txt");
   std::string msg((std::istreambuf_iterator<char>(err)), {});
-  EXPECT_NE(msg.find("bad.xml:3: <beam> 'b': attribute 'elements': required attribute is missing"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("bad.xml:3: <beam> 'b': attribute 'elements': required attribute is missing"), std::string::npos)
+      << msg;
   EXPECT_EQ(status("run " + bad + " --quiet --out " + dir + "/o"), 2);
   EXPECT_EQ(status("run " + dir + "/missing.xml"), 2);
   EXPECT_EQ(status("check " + test::sourcePath("models/paper/sliding_spaghetti.xml")), 0);
-  EXPECT_EQ(status("run " + test::sourcePath("models/benchmarks/cantilever_tip_load.xml") + " --set n=4 --out /proc/forbidden"), 2);
-  EXPECT_EQ(status("run " + test::sourcePath("models/benchmarks/cantilever_tip_load.xml") + " --set q=4 --out " + dir + "/o"), 2);
+  EXPECT_EQ(status("run " + test::sourcePath("models/benchmarks/cantilever_tip_load.xml") +
+                   " --set n=4 --out /proc/forbidden"),
+            2);
+  EXPECT_EQ(
+      status("run " + test::sourcePath("models/benchmarks/cantilever_tip_load.xml") + " --set q=4 --out " + dir + "/o"),
+      2);
 }
 
 }  // namespace

@@ -76,7 +76,8 @@ TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
         <domain name="in" length="1" elements="3"/><domain name="mid" length="2" elements="4"/>
         <domain name="out" length="1.5" elements="3"/>
       </slidingBeam>
-      <section beam="b" at="mid.start" x="1"/><section beam="b" at="mid.end" x="3"/>)") + load + "<static/></scene>";
+      <section beam="b" at="mid.start" x="1"/><section beam="b" at="mid.end" x="3"/>)") +
+                            load + "<static/></scene>";
     Scene sc = test::sceneFromText(xml);
     auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
     State s = sc.model.system().makeState();
@@ -94,7 +95,9 @@ TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
       State probe = s;
       probe.z += 1e-6 * dz;
       for (int n = 0; n < beam.numNodes(); ++n) {
-        const double dX = (beam.materialCoordinate(beam.node(n).xi, probe.eval()) - beam.materialCoordinate(beam.node(n).xi, s.eval())) / 1e-6;
+        const double dX = (beam.materialCoordinate(beam.node(n).xi, probe.eval()) -
+                           beam.materialCoordinate(beam.node(n).xi, s.eval())) /
+                          1e-6;
         for (int c = 0; c < 3; ++c) dz[beam.index(n, c)] = B[c] * dX;
       }
       std::array<Eigen::VectorXd, 4> r;

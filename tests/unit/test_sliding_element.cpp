@@ -31,12 +31,12 @@ struct Fixture {
       Qd[i] = u(g);
       Qdd[i] = u(g);
     }
-    Q[6] = 6.0 + 0.3 * u(g);  // a = X_{i+1}
-    Q[7] = 0.9 + 0.05 * u(g); // b = X_i
+    Q[6] = 6.0 + 0.3 * u(g);   // a = X_{i+1}
+    Q[7] = 0.9 + 0.05 * u(g);  // b = X_i
     Qd[6] = -0.7 + 0.2 * u(g);
     Qd[7] = -1.1 + 0.2 * u(g);  // boundaries moving (Ẋ ≠ 0)
     Qdd[6] = 0.5 * u(g);
-    Qdd[7] = 0.5 * u(g);        // and accelerating (Ẍ ≠ 0)
+    Qdd[7] = 0.5 * u(g);  // and accelerating (Ẍ ≠ 0)
   }
 
   VectorXd residual(const VectorXd& q, const VectorXd& qd, const VectorXd& qdd, unsigned omit = 0) const {
@@ -88,13 +88,15 @@ TEST(SlidingElement, ResidualIsEulerLagrangeOfTheLagrangian) {
         return grad([&](const VectorXd& v) { return F.kinetic(q, v); }, qd, 1e-3);  // T quadratic in Q̇: exact
       };
       const double tau = 1e-5;
-      const VectorXd dpdt = (p(F.Q + tau * F.Qd, F.Qd + tau * F.Qdd) - p(F.Q - tau * F.Qd, F.Qd - tau * F.Qdd)) / (2 * tau);
+      const VectorXd dpdt =
+          (p(F.Q + tau * F.Qd, F.Qd + tau * F.Qdd) - p(F.Q - tau * F.Qd, F.Qd - tau * F.Qdd)) / (2 * tau);
       const VectorXd dTdQ = grad([&](const VectorXd& q) { return F.kinetic(q, F.Qd); }, F.Q, 1e-6);
       const VectorXd dWdQ = grad([&](const VectorXd& q) { return F.strain(q); }, F.Q, 1e-7);
       const VectorXd el = dpdt - dTdQ + dWdQ;
       const VectorXd r = F.residual(F.Q, F.Qd, F.Qdd);
       EXPECT_LT(test::relDiff(r, el), 2e-7) << "seed " << seed << " element [" << xa << "," << xb << "]\n"
-                                            << r.transpose() << "\n" << el.transpose();
+                                            << r.transpose() << "\n"
+                                            << el.transpose();
     }
   }
 }
@@ -102,9 +104,12 @@ TEST(SlidingElement, ResidualIsEulerLagrangeOfTheLagrangian) {
 TEST(SlidingElement, AugmentedMassIsSymmetricHessianOfKineticEnergy) {
   Fixture F(7);
   double J[64];
-  localJacobian<8>(F.Q.data(), F.Qd.data(), F.Qdd.data(), {0, 0, 1}, [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
-    kernels::slidingResidual(F.E, F.sec, F.irho, q, qd, qdd, r);
-  }, J);
+  localJacobian<8>(
+      F.Q.data(), F.Qd.data(), F.Qdd.data(), {0, 0, 1},
+      [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
+        kernels::slidingResidual(F.E, F.sec, F.irho, q, qd, qdd, r);
+      },
+      J);
   const MatrixXd M = Eigen::Map<MatrixXd>(J, 8, 8);
   EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
   // Hessian of T in Q̇ by differences of the independent quadrature (exact for a quadratic).
@@ -113,7 +118,8 @@ TEST(SlidingElement, AugmentedMassIsSymmetricHessianOfKineticEnergy) {
     VectorXd e = VectorXd::Zero(8);
     e[j] = 1e-3;
     H.col(j) = (grad([&](const VectorXd& v) { return F.kinetic(F.Q, v); }, F.Qd + e, 1e-3) -
-                grad([&](const VectorXd& v) { return F.kinetic(F.Q, v); }, F.Qd - e, 1e-3)) / 2e-3;
+                grad([&](const VectorXd& v) { return F.kinetic(F.Q, v); }, F.Qd - e, 1e-3)) /
+               2e-3;
   }
   EXPECT_LT(test::relDiff(M, H), 1e-8);
   // And ½ Q̇ᵀ M Q̇ = T.
@@ -126,16 +132,18 @@ TEST(SlidingElement, TangentsMatchFiniteDifferences) {
   for (unsigned seed : {11u, 12u}) {
     Fixture F(seed);
     const std::array<JacobianCoefficients, 3> parts{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-    const std::array<test::VecFn, 3> fns{
-        [&](const VectorXd& x) { return F.residual(x, F.Qd, F.Qdd); },
-        [&](const VectorXd& x) { return F.residual(F.Q, x, F.Qdd); },
-        [&](const VectorXd& x) { return F.residual(F.Q, F.Qd, x); }};
+    const std::array<test::VecFn, 3> fns{[&](const VectorXd& x) { return F.residual(x, F.Qd, F.Qdd); },
+                                         [&](const VectorXd& x) { return F.residual(F.Q, x, F.Qdd); },
+                                         [&](const VectorXd& x) { return F.residual(F.Q, F.Qd, x); }};
     const std::array<const VectorXd*, 3> at{&F.Q, &F.Qd, &F.Qdd};
     for (int k = 0; k < 3; ++k) {
       double J[64];
-      localJacobian<8>(F.Q.data(), F.Qd.data(), F.Qdd.data(), parts[k], [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
-        kernels::slidingResidual(F.E, F.sec, F.irho, q, qd, qdd, r);
-      }, J);
+      localJacobian<8>(
+          F.Q.data(), F.Qd.data(), F.Qdd.data(), parts[k],
+          [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
+            kernels::slidingResidual(F.E, F.sec, F.irho, q, qd, qdd, r);
+          },
+          J);
       const MatrixXd A = Eigen::Map<MatrixXd>(J, 8, 8);
       // r is quadratic in Q̇ and linear in Q̈: central differences are exact there up to
       // round-off, so a large step is best; in Q a small one.
@@ -149,9 +157,12 @@ TEST(SlidingElement, StaticStiffnessIsSymmetric) {
   Fixture F(21);
   const VectorXd zero = VectorXd::Zero(8);
   double J[64];
-  localJacobian<8>(F.Q.data(), zero.data(), zero.data(), {1, 0, 0}, [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
-    kernels::slidingResidual(F.E, F.sec, F.irho, q, qd, qdd, r);
-  }, J);
+  localJacobian<8>(
+      F.Q.data(), zero.data(), zero.data(), {1, 0, 0},
+      [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
+        kernels::slidingResidual(F.E, F.sec, F.irho, q, qd, qdd, r);
+      },
+      J);
   const MatrixXd K = Eigen::Map<MatrixXd>(J, 8, 8);
   EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-10 * K.cwiseAbs().maxCoeff());
 }
