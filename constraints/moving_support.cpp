@@ -88,4 +88,10 @@ double MovingSupport::reaction(int id, const Eval& e, const double*) const {
   return lambda(static_cast<FrameRowKind>(id), e).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
+FrameSpec sectionFrame(const SlidingBeam2D& beam, double x) {
+  const auto e1 = beam.toGlobal(1.0, 0.0);
+  const auto o = beam.origin();
+  return FrameSpec::ground(o[0] + x * e1[0], o[1] + x * e1[1], std::atan2(e1[1], e1[0]));
+}
+
 }  // namespace slidebeam

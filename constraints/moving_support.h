@@ -18,6 +18,10 @@
 
 namespace slidebeam {
 
+/// The frame of a spatially fixed section at axial position x [m] along the beam frame's
+/// e1 axis (a support that material slides through; `<section>` in a scene).
+FrameSpec sectionFrame(const SlidingBeam2D& beam, double x);
+
 class MovingSupport final : public Component {
  public:
   struct Options {

@@ -39,6 +39,10 @@ class SlidingBeam2D final : public Beam2D {
 
   int numDomains() const { return static_cast<int>(domains_.size()); }
   const Domain& domain(int i) const { return domains_.at(i); }
+  /// Elements [first, last] of domains d0..d1 (d0 ≤ d1).
+  std::pair<int, int> elementRange(int d0, int d1) const {
+    return {domains_.at(d0).firstElement, domains_.at(d1).firstElement + domains_.at(d1).numElements - 1};
+  }
   /// Domain by name, or -1.
   int domainIndex(const std::string& name) const;
   int numBoundaries() const { return numDomains() + 1; }

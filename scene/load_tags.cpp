@@ -30,7 +30,7 @@ std::pair<int, int> loadRange(const Tag& t, Beam2D& beam) {
     d1 = sb->domainIndex(w[1]);
     if (d0 < 0 || d1 < 0 || d1 < d0) t.fail("domains", "needs two domain names in beam order");
   }
-  return {sb->domain(d0).firstElement, sb->domain(d1).firstElement + sb->domain(d1).numElements - 1};
+  return sb->elementRange(d0, d1);
 }
 
 void distributedLoadTag(const Tag& t, SceneBuilder& b) {

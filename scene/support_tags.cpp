@@ -14,14 +14,6 @@
 namespace slidebeam {
 namespace {
 
-FrameSpec groundFrame(double x, double y, double angle) {
-  FrameSpec f;
-  f.lx = x;
-  f.ly = y;
-  f.angle = angle;
-  return f;
-}
-
 // With body="name", the frame's point and angle are given in the body frame.
 
 void mountOnBody(const Tag& t, SceneBuilder& b, FrameSpec& f) {
@@ -39,13 +31,8 @@ void sectionTag(const Tag& t, SceneBuilder& b) {
                      "' is an outer boundary: a spatially fixed section would make it depend on "
                      "the deformation, which the formulation does not allow (formulation.md §4); hold a material end "
                      "with <movingSupport> or <fix> instead");
-  const double xi = beam.boundaryXi(k);
-  const double x = t.number("x");
-  const auto e1 = beam.toGlobal(1.0, 0.0);
-  const auto o = beam.origin();
-  FrameSpec f = groundFrame(o[0] + x * e1[0], o[1] + x * e1[1], std::atan2(e1[1], e1[0]));
-  MovingSupport::Options opt;
-  b.model().add(std::make_unique<MovingSupport>(name, beam, xi, f, opt, b.dofs()));
+  b.model().add<MovingSupport>(name, beam, beam.boundaryXi(k), sectionFrame(beam, t.number("x")),
+                               MovingSupport::Options{});
   t.noChildren();
 }
 
@@ -55,7 +42,7 @@ void movingSupportTag(const Tag& t, SceneBuilder& b) {
   const double xi = readXi(t, beam, true);
   const auto e1 = beam.toGlobal(1.0, 0.0);
   const auto p = t.vector("point", 2);
-  FrameSpec f = groundFrame(p[0], p[1], t.number("angle", t.has("body") ? 0.0 : std::atan2(e1[1], e1[0])));
+  FrameSpec f = FrameSpec::ground(p[0], p[1], t.number("angle", t.has("body") ? 0.0 : std::atan2(e1[1], e1[0])));
   f.gx = t.timeFunction("x");
   f.gy = t.timeFunction("y");
   mountOnBody(t, b, f);
@@ -79,7 +66,7 @@ void guideTag(const Tag& t, SceneBuilder& b) {
   PrismaticGuide::Options opt;
   opt.openingTerm = t.flag("openingTerm", true);
   opt.fixRotation = t.flag("fixRotation", false);
-  FrameSpec f = groundFrame(o[0], o[1], std::atan2(dir[1], dir[0]));
+  FrameSpec f = FrameSpec::ground(o[0], o[1], std::atan2(dir[1], dir[0]));
   mountOnBody(t, b, f);
   b.model().add(std::make_unique<PrismaticGuide>(name, beam, d, f, opt, b.dofs()));
   t.noChildren();

@@ -4,77 +4,86 @@
 
 #include <cmath>
 
+#include "constraints/prescribed_coordinates.h"
 #include "elements/beam_ge2d.h"
+#include "elements/loads/distributed_load.h"
+#include "elements/loads/point_load.h"
+#include "model/model.h"
 #include "tests/support/random_state.h"
-#include "tests/support/scene_fixture.h"
 
 namespace slidebeam {
 namespace {
 
-const char* kArcBeam = R"(<scene>
-  <beam name="b" start="0 0" end="1 1" sweep="1.2" elements="6" EA="1e4" GA="5e3" EI="2" rhoA="3" rhoI="0.01"/>
-  <fix beam="b" xi="0" coordinates="u1 u2"/>
-  <distributedLoad beam="b" f1="1" f2="-2" m="0.5"/>
-  <pointLoad beam="b" xi="0.3" F1="1" F2="3"/>
-  <static/>
-</scene>)";
+// An arc beam (6 elements, sweep 1.2 rad) pinned at its root, under a distributed and a
+// point load, built through the C++ API.
+class ArcBeam : public ::testing::Test {
+ protected:
+  ArcBeam() {
+    beam = &m.add<BeamGE2D>("b", BeamSection{1e4, 5e3, 2, 3, 0.01}, BeamGE2D::mesh({0, 0}, {1, 1}, 6, 1.2));
+    auto zero = std::make_shared<ConstantFunction>(0.0);
+    m.add<PrescribedCoordinates>("root", std::vector<PrescribedCoordinates::Item>{{beam->coord(0, 0), zero, "u1"},
+                                                                                  {beam->coord(0, 1), zero, "u2"}});
+    m.add<DistributedLoad>("q", *beam, 0, beam->numElements() - 1, std::array<double, 3>{1, -2, 0.5}, nullptr);
+    m.add<PointLoad>("P", *beam, 0.3, std::array<double, 3>{1, 3, 0}, nullptr);
+    m.finalize();
+  }
+  Model m;
+  BeamGE2D* beam = nullptr;
+};
 
-TEST(BeamGE2D, TangentsMatchFiniteDifferences) {
-  Scene sc = test::sceneFromText(kArcBeam);
-  State s = sc.model.system().makeState();
-  test::perturb(sc.model.system(), s, 0.2, 3);
-  const auto c = test::checkTangents(sc.model.system(), s);
+TEST_F(ArcBeam, TangentsMatchFiniteDifferences) {
+  State s = m.system().makeState();
+  test::perturb(m.system(), s, 0.2, 3);
+  const auto c = test::checkTangents(m.system(), s);
   EXPECT_LT(c.k, 1e-6);
   EXPECT_LT(c.d, 1e-9);
   EXPECT_LT(c.m, 1e-9);
 }
 
-TEST(BeamGE2D, MassAndStiffnessAreSymmetric) {
-  Scene sc = test::sceneFromText(kArcBeam);
-  State s = sc.model.system().makeState();
-  test::perturb(sc.model.system(), s, 0.3, 5);
+TEST_F(ArcBeam, MassAndStiffnessAreSymmetric) {
+  State s = m.system().makeState();
+  test::perturb(m.system(), s, 0.3, 5);
   for (const JacobianCoefficients c : {JacobianCoefficients{1, 0, 0}, JacobianCoefficients{0, 0, 1}}) {
-    const Eigen::MatrixXd J = test::denseJacobian(sc.model.system(), s, c);
+    const Eigen::MatrixXd J = test::denseJacobian(m.system(), s, c);
     EXPECT_LT((J - J.transpose()).cwiseAbs().maxCoeff(), 1e-10 * J.cwiseAbs().maxCoeff());
   }
 }
 
-TEST(BeamGE2D, StrainEnergyIsInvariantUnderRigidMotion) {
-  Scene sc = test::sceneFromText(kArcBeam);
-  auto& beam = dynamic_cast<BeamGE2D&>(*sc.model.system().find("b"));
-  State s = sc.model.system().makeState();
+TEST_F(ArcBeam, StrainEnergyIsInvariantUnderRigidMotion) {
+  const BeamGE2D& b = *beam;
+  State s = m.system().makeState();
   // Displacements are in the free coordinates except the fixed root; build the state
   // directly: deform, then superpose a rigid rotation α about the origin and a shift.
   Eigen::VectorXd z = s.z;
   auto strain = [&](const Eigen::VectorXd& zz) {
     State y = s;
     y.z = zz;
-    return beam.energy(y.eval()).strain;
+    return b.energy(y.eval()).strain;
   };
-  for (int n = 0; n < beam.numNodes(); ++n) {
-    z[beam.index(n, 0)] = 0.01 * n * n;
-    z[beam.index(n, 1)] = -0.02 * n;
-    z[beam.index(n, 2)] = 0.05 * std::sin(n);
+  for (int n = 0; n < b.numNodes(); ++n) {
+    z[b.index(n, 0)] = 0.01 * n * n;
+    z[b.index(n, 1)] = -0.02 * n;
+    z[b.index(n, 2)] = 0.05 * std::sin(n);
   }
   const double W0 = strain(z);
   EXPECT_GT(W0, 1e-3);
   const double a = 0.7, c = std::cos(a), sn = std::sin(a), tx = 0.3, ty = -1.1;
   Eigen::VectorXd zr = z;
-  for (int n = 0; n < beam.numNodes(); ++n) {
-    const auto X = beam.referencePosition(n);
-    const double x = X[0] + z[beam.index(n, 0)], y = X[1] + z[beam.index(n, 1)];
-    zr[beam.index(n, 0)] = c * x - sn * y + tx - X[0];
-    zr[beam.index(n, 1)] = sn * x + c * y + ty - X[1];
-    zr[beam.index(n, 2)] = z[beam.index(n, 2)] + a;
+  for (int n = 0; n < b.numNodes(); ++n) {
+    const auto X = b.referencePosition(n);
+    const double x = X[0] + z[b.index(n, 0)], y = X[1] + z[b.index(n, 1)];
+    zr[b.index(n, 0)] = c * x - sn * y + tx - X[0];
+    zr[b.index(n, 1)] = sn * x + c * y + ty - X[1];
+    zr[b.index(n, 2)] = z[b.index(n, 2)] + a;
   }
   EXPECT_NEAR(strain(zr), W0, 1e-10 * W0);
   // A rigid motion of the reference configuration carries no strain at all.
   Eigen::VectorXd z0 = s.z;
-  for (int n = 0; n < beam.numNodes(); ++n) {
-    const auto X = beam.referencePosition(n);
-    z0[beam.index(n, 0)] = c * X[0] - sn * X[1] + tx - X[0];
-    z0[beam.index(n, 1)] = sn * X[0] + c * X[1] + ty - X[1];
-    z0[beam.index(n, 2)] = a;
+  for (int n = 0; n < b.numNodes(); ++n) {
+    const auto X = b.referencePosition(n);
+    z0[b.index(n, 0)] = c * X[0] - sn * X[1] + tx - X[0];
+    z0[b.index(n, 1)] = sn * X[0] + c * X[1] + ty - X[1];
+    z0[b.index(n, 2)] = a;
   }
   EXPECT_LT(strain(z0), 1e-20);
 }

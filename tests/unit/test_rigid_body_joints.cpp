@@ -1,61 +1,96 @@
 // RigidBody2D, joints, spring-dampers, body loads and body-mounted guides/supports:
-// exact tangents against finite differences on random states.
+// exact tangents against finite differences on random states. Models are built through
+// the C++ API.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "constraints/joint.h"
+#include "constraints/moving_support.h"
+#include "constraints/prismatic_guide.h"
+#include "elements/beam_ge2d.h"
+#include "elements/forces/spring_damper.h"
+#include "elements/loads/body_load.h"
+#include "elements/loads/distributed_load.h"
+#include "elements/loads/point_load.h"
+#include "elements/point_mass2d.h"
+#include "elements/rigid_body2d.h"
+#include "elements/sliding_beam2d.h"
+#include "model/model.h"
 #include "tests/support/random_state.h"
-#include "tests/support/scene_fixture.h"
 
 namespace slidebeam {
 namespace {
 
-void expectExactTangents(const std::string& xml, unsigned seed, double amp = 0.1) {
-  Scene sc = test::sceneFromText(xml);
-  State s = sc.model.system().makeState(0.2, false);  // arbitrary (inconsistent) states are fine here
-  test::perturb(sc.model.system(), s, amp, seed);
-  const auto c = test::checkTangents(sc.model.system(), s);
-  EXPECT_LT(c.k, 1e-6) << xml;
-  EXPECT_LT(c.d, 1e-7) << xml;
-  EXPECT_LT(c.m, 1e-7) << xml;
+void expectExactTangents(Model& m, unsigned seed, double amp = 0.1) {
+  m.finalize();
+  State s = m.system().makeState(0.2, false);  // arbitrary (inconsistent) states are fine here
+  test::perturb(m.system(), s, amp, seed);
+  const auto c = test::checkTangents(m.system(), s);
+  EXPECT_LT(c.k, 1e-6);
+  EXPECT_LT(c.d, 1e-7);
+  EXPECT_LT(c.m, 1e-7);
 }
 
-const char* kBodies = R"(
-  <rigidBody name="a" m="2" J="0.3" position="0.5 -0.2" angle="0.3"/>
-  <rigidBody name="b" m="1" J="0.1" position="1.5 -0.4" angle="-0.2"/>
-  <beam name="g" start="2 0" end="3 0" elements="3" EA="1e3" GA="1e3" EI="5" rhoA="1" rhoI="1e-2"/>)";
+// Two bodies and a short conventional beam.
+struct Bodies {
+  RigidBody2D *a, *b;
+  BeamGE2D* g;
+};
+Bodies addBodies(Model& m) {
+  return {&m.add<RigidBody2D>("a", 2.0, 0.3, std::array<double, 3>{0.5, -0.2, 0.3}, RigidBody2D::Shape{}),
+          &m.add<RigidBody2D>("b", 1.0, 0.1, std::array<double, 3>{1.5, -0.4, -0.2}, RigidBody2D::Shape{}),
+          &m.add<BeamGE2D>("g", BeamSection{1e3, 1e3, 5, 1, 1e-2}, BeamGE2D::mesh({2, 0}, {3, 0}, 3, 0.0))};
+}
+MarkerSpec on(const Attachable& host, double xi, double lx, double ly, double la = 0) {
+  return MarkerSpec::on(host.attachmentAt(xi), lx, ly, la);
+}
 
 TEST(RigidBodiesAndJoints, RevoluteRigidPrismaticTangents) {
-  for (const char* type : {"revolute", "rigid", "prismatic"}) {
-    const std::string xml =
-        std::string("<scene>") + kBodies + "<joint type=\"" + type +
-        "\" body1=\"a\" point1=\"0.3 0.1\" angle1=\"0.2\" body2=\"b\" point2=\"-0.2 0.4\"/>" + "<joint type=\"" + type +
-        "\" body1=\"b\" point1=\"0.1 0\" beam2=\"g\" xi2=\"0\" point2=\"0.1 0.05\"/>" + "<joint type=\"" + type +
-        "\" point1=\"0.2 0.3\" angle1=\"0.5\" body2=\"a\"/><static/></scene>";
-    expectExactTangents(xml, 3);
+  for (Joint::Type type : {Joint::Type::Revolute, Joint::Type::Rigid, Joint::Type::Prismatic}) {
+    Model m;
+    const Bodies x = addBodies(m);
+    m.add<Joint>("ab", type, on(*x.a, 0, 0.3, 0.1, 0.2), on(*x.b, 0, -0.2, 0.4), 0.0);
+    m.add<Joint>("bg", type, on(*x.b, 0, 0.1, 0), on(*x.g, 0.0, 0.1, 0.05), 0.0);
+    m.add<Joint>("ga", type, MarkerSpec::ground(0.2, 0.3, 0.5), on(*x.a, 0, 0, 0), 0.0);
+    SCOPED_TRACE(static_cast<int>(type));
+    expectExactTangents(m, 3);
   }
 }
 
 TEST(RigidBodiesAndJoints, SpringDamperAndBodyLoadTangents) {
-  const std::string xml = std::string("<scene>") + kBodies + R"(
-    <springDamper k="300" c="7" length0="0.8" body1="a" point1="0.1 0.2" body2="b" point2="0 -0.1"/>
-    <springDamper k="50" c="2" point1="0 1" beam2="g" xi2="1"/>
-    <bodyLoad body="a" F1="3" F2="-4" M="1" point="0.2 0.5" scale="1 + t"/>
-    <pointMass name="pm" m="0.7" position="0.3 0.9"/>
-    <pointLoad mass="pm" F1="1" F2="2"/>
-    <gravity g="0 -9.81"/><static/></scene>)";
-  expectExactTangents(xml, 5);
+  Model m;
+  const Bodies x = addBodies(m);
+  m.add<SpringDamper>("ab", on(*x.a, 0, 0.1, 0.2), on(*x.b, 0, 0, -0.1), 300.0, 7.0, 0.8);
+  m.add<SpringDamper>("ground_g", MarkerSpec::ground(0, 1, 0), on(*x.g, 1.0, 0, 0), 50.0, 2.0, std::nullopt);
+  m.add<BodyLoad>("F", *x.a, std::array<double, 3>{3, -4, 1}, std::array<double, 2>{0.2, 0.5},
+                  timeFunction([](double t) {
+                    return TimeValue{1 + t, 1, 0};
+                  }));
+  auto& pm = m.add<PointMass2D>("pm", 0.7, 0.3, 0.9);
+  m.add<NodalLoad>("P", std::vector<CoordId>{pm.coord(0), pm.coord(1)}, std::vector<double>{1, 2}, nullptr);
+  EXPECT_EQ(m.addGravity({0, -9.81}), 4);  // a, b, g, pm: each answers for its own mass
+  expectExactTangents(m, 5);
 }
 
 TEST(RigidBodiesAndJoints, GuideAndSupportOnABodyTangents) {
-  const std::string xml = R"(<scene>
-    <rigidBody name="hub" m="5" J="2" position="0.1 0.2" angle="0.1"/>
-    <slidingBeam name="s" EA="2e3" GA="8e2" EI="7" rhoA="2" rhoI="0.01">
-      <domain name="in" length="1" elements="3"/><domain name="mid" length="2" elements="4"/>
-      <domain name="out" length="1" elements="2"/>
-    </slidingBeam>
-    <prismaticGuide name="g" beam="s" domain="in" body="hub" opening="0.9 -0.1" direction="1 0.05" fixRotation="1"/>
-    <movingSupport name="m" beam="s" at="mid.end" body="hub" point="2.8 0.1" x="0.1*t" angle="0.05"/>
-    <distributedLoad beam="s" f2="-3"/><static/></scene>)";
-  expectExactTangents(xml, 9, 0.05);
+  Model m;
+  auto& hub = m.add<RigidBody2D>("hub", 5.0, 2.0, std::array<double, 3>{0.1, 0.2, 0.1}, RigidBody2D::Shape{});
+  auto& s = m.add<SlidingBeam2D>(
+      "s", BeamSection{2e3, 8e2, 7, 2, 0.01},
+      std::vector<SlidingBeam2D::DomainSpec>{{"in", 1, 3, {}}, {"mid", 2, 4, {}}, {"out", 1, 2, {}}}, std::nullopt, 0.0,
+      0.0, 0.0);
+  const std::array<CoordId, 3> body{hub.coord(0), hub.coord(1), hub.coord(2)};
+  PrismaticGuide::Options guide;
+  guide.fixRotation = true;
+  m.add<PrismaticGuide>("g", s, 0, FrameSpec::onBodyAt(body, 0.9, -0.1, std::atan2(0.05, 1.0)), guide);
+  FrameSpec slider = FrameSpec::onBodyAt(body, 2.8, 0.1, 0.05);
+  slider.gx = timeFunction([](double t) { return TimeValue{0.1 * t, 0.1, 0}; });  // moving along the body
+  MovingSupport::Options rows;
+  rows.transverse = true;
+  m.add<MovingSupport>("m", s, s.boundaryXi(2), slider, rows);
+  m.add<DistributedLoad>("q", s, 0, s.numElements() - 1, std::array<double, 3>{0, -3, 0}, nullptr);
+  expectExactTangents(m, 9, 0.05);
 }
 
 }  // namespace

@@ -167,5 +167,13 @@ TEST(SceneLoader, ProgramExitCodes) {
       2);
 }
 
+TEST(SceneLoader, GuideOverAWholeBeamIsRejectedAtItsTag) {
+  // Its opening would be an outer boundary, which cannot depend on the deformation.
+  const std::string e = test::sceneError(R"(<scene>
+    <slidingBeam name="b" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="2"/></slidingBeam>
+    <prismaticGuide name="g" beam="b" domain="a" opening="1 0"/><static/></scene>)");
+  EXPECT_NE(e.find("test.xml:3: <prismaticGuide> 'g'"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace slidebeam

@@ -1,86 +1,104 @@
 // SlidingBeam2D assembled in a System: exact tangents with guides, supports and loads
 // on moving boundaries; equivalence with BeamGE2D when all boundaries are material.
+// Models are built through the C++ API.
 #include <gtest/gtest.h>
 
+#include "constraints/moving_support.h"
+#include "constraints/prescribed_coordinates.h"
+#include "constraints/prismatic_guide.h"
 #include "core/errors.h"
 #include "elements/beam_ge2d.h"
+#include "elements/loads/distributed_load.h"
+#include "elements/loads/point_load.h"
 #include "elements/sliding_beam2d.h"
+#include "model/model.h"
 #include "tests/support/random_state.h"
-#include "tests/support/scene_fixture.h"
 
 namespace slidebeam {
 namespace {
 
-const char* kGuided = R"(<scene>
-  <slidingBeam name="b" EA="2e3" GA="8e2" EI="7" rhoA="2" rhoI="0.01">
-    <domain name="in" length="1" elements="3"/>
-    <domain name="mid" length="2" elements="4"/>
-    <domain name="out" length="1.5" elements="3"/>
-  </slidingBeam>
-  <prescribe beam="b" xi="0" coordinate="u1" value="-0.1*t^2"/>
-  <prismaticGuide name="g" beam="b" domain="in" opening="1 0" direction="1 0" fixRotation="1"/>
-  <section name="s" beam="b" at="mid.end" x="3"/>
-  <distributedLoad beam="b" domain="mid" f1="1" f2="-20" m="2"/>
-  <distributedLoad beam="b" f2="-5"/>
-  <pointLoad beam="b" at="mid.end" F1="3" F2="-7" M="1"/>
-  <pointLoad beam="b" xi="3.7" F2="-2"/>
-  <boundary beam="b" at="out.end" kinematic="4.5 - 0.2*t"/>
-  <dynamic dt="1e-3" tEnd="1e-3"/>
-</scene>)";
+const BeamSection kSection{2e3, 8e2, 7, 2, 0.01};
+
+SlidingBeam2D& threeDomains(Model& m, double outLength = 1.5) {
+  return m.add<SlidingBeam2D>(
+      "b", kSection,
+      std::vector<SlidingBeam2D::DomainSpec>{{"in", 1, 3, {}}, {"mid", 2, 4, {}}, {"out", outLength, 3, {}}},
+      std::nullopt, 0.0, 0.0, 0.0);
+}
+
+// A beam retrieved into a guide through a spatially fixed section, with loads on a
+// domain, at a boundary and inside a domain, and a kinematic end.
+void guidedBeam(Model& m, PrismaticGuide::Options guide) {
+  SlidingBeam2D& b = threeDomains(m);
+  auto pull = timeFunction([](double t) { return TimeValue{-0.1 * t * t, -0.2 * t, -0.2}; });
+  m.add<PrescribedCoordinates>("pull", std::vector<PrescribedCoordinates::Item>{{b.coord(0, 0), pull, "u1"}});
+  m.add<PrismaticGuide>("g", b, 0, FrameSpec::ground(1, 0, 0), guide);
+  m.add<MovingSupport>("s", b, b.boundaryXi(2), sectionFrame(b, 3.0), MovingSupport::Options{});
+  const auto [e0, e1] = b.elementRange(1, 1);
+  m.add<DistributedLoad>("q_mid", b, e0, e1, std::array<double, 3>{1, -20, 2}, nullptr);
+  m.add<DistributedLoad>("q", b, 0, b.numElements() - 1, std::array<double, 3>{0, -5, 0}, nullptr);
+  m.add<PointLoad>("P_boundary", b, b.boundaryXi(2), std::array<double, 3>{3, -7, 1}, nullptr);
+  m.add<PointLoad>("P_inside", b, 3.7, std::array<double, 3>{0, -2, 0}, nullptr);
+  b.setBoundaryKinematic(3, timeFunction([](double t) { return TimeValue{4.5 - 0.2 * t, -0.2, 0}; }), "test");
+  m.finalize();
+}
 
 TEST(SlidingBeam2D, AssembledTangentsMatchFiniteDifferences) {
-  Scene sc = test::sceneFromText(kGuided);
-  State s = sc.model.system().makeState(0.3);
-  test::perturb(sc.model.system(), s, 0.05, 17);
-  const auto c = test::checkTangents(sc.model.system(), s);
+  Model m;
+  PrismaticGuide::Options guide;
+  guide.fixRotation = true;
+  guidedBeam(m, guide);
+  State s = m.system().makeState(0.3);
+  test::perturb(m.system(), s, 0.05, 17);
+  const auto c = test::checkTangents(m.system(), s);
   EXPECT_LT(c.k, 1e-6);
   EXPECT_LT(c.d, 1e-7);
   EXPECT_LT(c.m, 1e-7);
 }
 
 TEST(SlidingBeam2D, OpeningTermOffKeepsTangentsExact) {
-  std::string xml = kGuided;
-  xml.replace(xml.find("fixRotation=\"1\""), 15, "openingTerm=\"0\"");
-  Scene sc = test::sceneFromText(xml);
-  State s = sc.model.system().makeState(0.1);
-  test::perturb(sc.model.system(), s, 0.05, 4);
-  EXPECT_LT(test::checkTangents(sc.model.system(), s).k, 1e-6);
+  Model m;
+  PrismaticGuide::Options guide;
+  guide.openingTerm = false;
+  guidedBeam(m, guide);
+  State s = m.system().makeState(0.1);
+  test::perturb(m.system(), s, 0.05, 4);
+  EXPECT_LT(test::checkTangents(m.system(), s).k, 1e-6);
 }
 
 TEST(SlidingBeam2D, StaticStiffnessOfGuidedBeamIsSymmetricWithoutOpeningTerm) {
   // Without the opening term, with loads over the whole beam (a potential) and ground
   // constraints, statics is a constrained minimum: the tangent is symmetric.
-  Scene sc = test::sceneFromText(R"(<scene>
-    <slidingBeam name="b" EA="2e3" GA="8e2" EI="7" rhoA="2" rhoI="0.01">
-      <domain name="in" length="1" elements="3"/><domain name="out" length="2" elements="4"/>
-    </slidingBeam>
-    <prismaticGuide name="g" beam="b" domain="in" opening="1 0" openingTerm="0"/>
-    <distributedLoad beam="b" f1="1" f2="-20" m="2"/>
-    <static/></scene>)");
-  State s = sc.model.system().makeState(0.0);
-  test::perturb(sc.model.system(), s, 0.05, 9);
+  Model m;
+  auto& b =
+      m.add<SlidingBeam2D>("b", kSection, std::vector<SlidingBeam2D::DomainSpec>{{"in", 1, 3, {}}, {"out", 2, 4, {}}},
+                           std::nullopt, 0.0, 0.0, 0.0);
+  PrismaticGuide::Options guide;
+  guide.openingTerm = false;
+  m.add<PrismaticGuide>("g", b, 0, FrameSpec::ground(1, 0, 0), guide);
+  m.add<DistributedLoad>("q", b, 0, b.numElements() - 1, std::array<double, 3>{1, -20, 2}, nullptr);
+  m.finalize();
+  State s = m.system().makeState(0.0);
+  test::perturb(m.system(), s, 0.05, 9);
   s.zd.setZero();
   s.zdd.setZero();
-  const Eigen::MatrixXd K = test::denseJacobian(sc.model.system(), s, {1, 0, 0});
+  const Eigen::MatrixXd K = test::denseJacobian(m.system(), s, {1, 0, 0});
   EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * K.cwiseAbs().maxCoeff());
 }
 
-// A load acts on whatever material is under it; moving a boundary while the material
-// field stays put must not do work: r_load · δQ = 0 along δX_k = 1, δŨ_j = U' ∂X(ξ_j)/∂X_k.
 TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
-  for (const char* load : {R"(<distributedLoad name="L" beam="b" domain="mid" f1="1" f2="-20" m="2"/>)",
-                           R"(<pointLoad name="L" beam="b" at="mid.start" F1="3" F2="-7" M="1"/>)",
-                           R"(<pointLoad name="L" beam="b" xi="1.7" F1="3" F2="-7" M="1"/>)"}) {
-    const std::string xml = std::string(R"(<scene>
-      <slidingBeam name="b" EA="2e3" GA="8e2" EI="7" rhoA="2" rhoI="0.01">
-        <domain name="in" length="1" elements="3"/><domain name="mid" length="2" elements="4"/>
-        <domain name="out" length="1.5" elements="3"/>
-      </slidingBeam>
-      <section beam="b" at="mid.start" x="1"/><section beam="b" at="mid.end" x="3"/>)") +
-                            load + "<static/></scene>";
-    Scene sc = test::sceneFromText(xml);
-    auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
-    State s = sc.model.system().makeState();
+  const std::array<double, 3> f{1, -20, 2}, F{3, -7, 1};
+  for (int load = 0; load < 3; ++load) {
+    Model m;
+    SlidingBeam2D& beam = threeDomains(m);
+    m.add<MovingSupport>("s1", beam, beam.boundaryXi(1), sectionFrame(beam, 1.0), MovingSupport::Options{});
+    m.add<MovingSupport>("s2", beam, beam.boundaryXi(2), sectionFrame(beam, 3.0), MovingSupport::Options{});
+    const auto [e0, e1] = beam.elementRange(1, 1);
+    if (load == 0) m.add<DistributedLoad>("L", beam, e0, e1, f, nullptr);        // on domain mid
+    if (load == 1) m.add<PointLoad>("L", beam, beam.boundaryXi(1), F, nullptr);  // at mid.start
+    if (load == 2) m.add<PointLoad>("L", beam, 1.7, F, nullptr);                 // inside mid
+    m.finalize();
+    State s = m.system().makeState();
     // Material field U(X) = A + B X (linear: exact in every domain), boundaries moved.
     const double A[3] = {0.01, -0.02, 0.03}, B[3] = {0.05, 0.1, -0.04};
     s.z[beam.boundaryIndex(1)] = 1.1;
@@ -101,36 +119,31 @@ TEST(SlidingBeam2D, LoadsDoNoWorkWhenOnlyTheMeshSlides) {
         for (int c = 0; c < 3; ++c) dz[beam.index(n, c)] = B[c] * dX;
       }
       std::array<Eigen::VectorXd, 4> r;
-      sc.model.system().channelResiduals(s.eval(), r);
-      EXPECT_NEAR(r[static_cast<int>(WorkChannel::Load)].dot(dz), 0.0, 1e-9) << load << " boundary " << k;
+      m.system().channelResiduals(s.eval(), r);
+      EXPECT_NEAR(r[static_cast<int>(WorkChannel::Load)].dot(dz), 0.0, 1e-9) << "load " << load << " boundary " << k;
     }
   }
 }
 
 TEST(SlidingBeam2D, MaterialBoundariesReproduceBeamGE2DResidual) {
-  const std::string section = R"(EA="2e3" GA="8e2" EI="7" rhoA="2" rhoI="0.01")";
-  Scene sb = test::sceneFromText("<scene><slidingBeam name=\"b\" " + section + R"(>
-      <domain name="a" length="1" elements="4"/><domain name="b" length="0.5" elements="3"/>
-      <domain name="c" length="1.5" elements="5"/></slidingBeam><static/></scene>)");
-  // Same nodes as the sliding mesh: xi = 0..1 by 4, 1..1.5 by 3, 1.5..3 by 5.
-  std::string nodes;
+  Model sb, ge;
+  auto& S = sb.add<SlidingBeam2D>(
+      "b", kSection, std::vector<SlidingBeam2D::DomainSpec>{{"a", 1, 4, {}}, {"b", 0.5, 3, {}}, {"c", 1.5, 5, {}}},
+      std::nullopt, 0.0, 0.0, 0.0);
+  // Same nodes as the sliding mesh, which places node i of a domain at a + (b − a)·i/n.
+  std::vector<std::array<double, 2>> nodes;
   auto add = [&](double a, double b, int n, bool first) {
-    char buf[64];
-    for (int i = first ? 0 : 1; i <= n; ++i) {
-      // The sliding mesh places node i of a domain at a + (b − a)·i/n: same arithmetic here.
-      std::snprintf(buf, sizeof buf, "%.17g 0;", a + (b - a) * i / n);
-      nodes += buf;
-    }
+    for (int i = first ? 0 : 1; i <= n; ++i) nodes.push_back({a + (b - a) * i / n, 0.0});
   };
   add(0, 1, 4, true);
   add(1, 1.5, 3, false);
   add(1.5, 3, 5, false);
-  Scene ge = test::sceneFromText("<scene><beam name=\"b\" nodes=\"" + nodes + "\" " + section + "/><static/></scene>");
-  auto& S = dynamic_cast<SlidingBeam2D&>(*sb.model.system().find("b"));
-  auto& G = dynamic_cast<BeamGE2D&>(*ge.model.system().find("b"));
+  auto& G = ge.add<BeamGE2D>("b", kSection, nodes);
+  sb.finalize();
+  ge.finalize();
   ASSERT_EQ(S.numNodes(), G.numNodes());
-  State ss = sb.model.system().makeState(), sg = ge.model.system().makeState();
-  test::perturb(ge.model.system(), sg, 0.2, 8);
+  State ss = sb.system().makeState(), sg = ge.system().makeState();
+  test::perturb(ge.system(), sg, 0.2, 8);
   for (int n = 0; n < G.numNodes(); ++n)
     for (int c = 0; c < 3; ++c) {
       ss.z[S.index(n, c)] = sg.z[G.index(n, c)];
@@ -138,8 +151,8 @@ TEST(SlidingBeam2D, MaterialBoundariesReproduceBeamGE2DResidual) {
       ss.zdd[S.index(n, c)] = sg.zdd[G.index(n, c)];
     }
   Eigen::VectorXd rs, rg;
-  sb.model.system().residual(ss.eval(), rs);
-  ge.model.system().residual(sg.eval(), rg);
+  sb.system().residual(ss.eval(), rs);
+  ge.system().residual(sg.eval(), rg);
   double d = 0, m = 0;
   for (int n = 0; n < G.numNodes(); ++n)
     for (int c = 0; c < 3; ++c) {
@@ -149,11 +162,15 @@ TEST(SlidingBeam2D, MaterialBoundariesReproduceBeamGE2DResidual) {
   EXPECT_LT(d, 1e-12 * m);
 }
 
+SlidingBeam2D& twoUnitDomains(Model& m) {
+  return m.add<SlidingBeam2D>("b", BeamSection{1, 1, 1, 1, 1},
+                              std::vector<SlidingBeam2D::DomainSpec>{{"a", 1, 2, {}}, {"c", 1, 2, {}}}, std::nullopt,
+                              0.0, 0.0, 0.0);
+}
+
 TEST(SlidingBeam2D, OuterBoundaryCannotDependOnTheDeformation) {
-  Scene sc = test::sceneFromText(R"(<scene>
-    <slidingBeam name="b" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="2"/>
-      <domain name="c" length="1" elements="2"/></slidingBeam><static/></scene>)");
-  auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
+  Model m;
+  SlidingBeam2D& beam = twoUnitDomains(m);
   for (int k : {0, 2}) {
     try {
       beam.setBoundaryFree(k, "test");
@@ -162,22 +179,16 @@ TEST(SlidingBeam2D, OuterBoundaryCannotDependOnTheDeformation) {
       EXPECT_NE(std::string(e.what()).find("outer boundary"), std::string::npos) << e.what();
     }
   }
-  // In a scene: a guide over the whole beam would make its opening an outer boundary.
-  const std::string e = test::sceneError(R"(<scene>
-    <slidingBeam name="b" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="2"/></slidingBeam>
-    <prismaticGuide name="g" beam="b" domain="a" opening="1 0"/><static/></scene>)");
-  EXPECT_NE(e.find("test.xml:3: <prismaticGuide> 'g'"), std::string::npos) << e;
 }
 
 TEST(SlidingBeam2D, CollapsedDomainStopsWithAClearMessage) {
-  Scene sc = test::sceneFromText(R"(<scene>
-    <slidingBeam name="b" EA="1" GA="1" EI="1" rhoA="1" rhoI="1"><domain name="a" length="1" elements="2"/>
-      <domain name="c" length="1" elements="2"/></slidingBeam><static/></scene>)");
-  auto& beam = dynamic_cast<SlidingBeam2D&>(*sc.model.system().find("b"));
-  State s = sc.model.system().makeState();
+  Model m;
+  SlidingBeam2D& beam = twoUnitDomains(m);
+  m.finalize();
+  State s = m.system().makeState();
   s.z[beam.boundaryIndex(1)] = 2.0 - 1e-5;
   try {
-    sc.model.system().checkState(s.eval());
+    m.system().checkState(s.eval());
     FAIL() << "no error";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("domain 'c' collapsed"), std::string::npos) << e.what();
