@@ -1,8 +1,8 @@
-// The concentrated-load rule at a variable boundary (formulation.md §3, P-112) for a
+// The concentrated-load rule at a variable boundary (docs/theory.md §T-5.3, (T-22)) for a
 // constraint reaction: a transverse reaction λ_k of a frame row at node ξ_k is the
 // concentrated force F0 = −λ_k n on whatever material is at ξ_k, so the boundary rows
 // gain F0·Ū' ∂X(ξ_k)/∂X with Ū' = ½(J₋ ∂Ũ/∂ξ|₋ + J₊ ∂Ũ/∂ξ|₊). With a guide this is the
-// guide-opening term (P-167). n is the frame's normal; for a frame on a rigid body it
+// guide-opening term (T-26). n is the frame's normal; for a frame on a rigid body it
 // turns with the body, n = n(φ_b), which makes the term depend on φ_b (docs/guide-opening.md).
 #pragma once
 #include "constraints/frame.h"

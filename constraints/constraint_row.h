@@ -1,5 +1,5 @@
 // Helpers for scalar algebraic constraints C(x, t) = 0 enforced with a multiplier λ:
-// residual rows r_x += λ ∂C/∂x and r_λ += C (formulation.md §5). A constraint supplies
+// residual rows r_x += λ ∂C/∂x and r_λ += C (docs/theory.md (T-23)). A constraint supplies
 // a kernel computing C and ∂C/∂x for any scalar type; the tangent (including the
 // geometric part λ ∂²C/∂x²) then follows by automatic differentiation.
 //

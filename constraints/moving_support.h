@@ -4,11 +4,11 @@
 //
 // When ξ_k is an interior domain boundary and the axial row is active, X_k becomes an
 // unknown: the support decides which material point sits on it (a spatially fixed
-// section when the frame is fixed, formulation.md §5). A `supplyRate` v0 makes X_k
+// section when the frame is fixed, docs/theory.md (T-25)). A `supplyRate` v0 makes X_k
 // kinematic instead, X_k(t) = X_k(0) − v0 t: material is fed through the support at v0
 // reference length per second (axially moving beams, §7.3). At a free boundary the
 // transverse reaction acts on material sliding under the support, which needs the
-// concentrated-load term of formulation.md §3 (BoundaryReactionTerm).
+// concentrated-load term of docs/theory.md §T-5.3 (BoundaryReactionTerm).
 #pragma once
 #include <optional>
 
@@ -28,7 +28,7 @@ class MovingSupport final : public Component {
     bool axial = true, transverse = false, rotation = false;
     std::optional<double> supplyRate;  ///< [m/s] of reference length
     /// At a free boundary the transverse reaction is a concentrated load at a variable
-    /// boundary: include its term (formulation.md §3) — a frictionless support.
+    /// boundary: include its term (docs/theory.md §T-5.3) — a frictionless support.
     bool reactionTerm = true;
   };
   /// `xi` must be a node of `beam` (InputError otherwise); at least one row active.

@@ -1,5 +1,5 @@
 // The material point at a node ξ_j of a SlidingBeam2D held relative to a frame
-// (ground or rigid body), one scalar row at a time (formulation.md §5, P-120):
+// (ground or rigid body), one scalar row at a time (docs/theory.md §T-6.1, (T-24)):
 //
 //   axial:      d·(r − o) = 0,   transverse: n·(r − o) = 0,   rotation: β + θ − α = 0,
 //

@@ -1,5 +1,5 @@
 // Nodal coordinate constraints: clamps, pins and prescribed displacements or rotations
-// (formulation.md §5, "nodal coordinate"). The coordinates are eliminated (driven by a
+// (docs/theory.md §T-7.1). The coordinates are eliminated (driven by a
 // time function), not enforced by multipliers: index-3 multipliers oscillate under the
 // trapezoidal rule, while the residual row of an eliminated coordinate is its exact
 // generalized reaction R = r_j (the support force on the model). The equivalent

@@ -1,11 +1,11 @@
 // PrismaticGuide: a straight frictionless guide holding the domain at one end of a
-// SlidingBeam2D (formulation.md §5):
+// SlidingBeam2D (docs/theory.md §T-6.2):
 //
 //  - n·(r_j − o) = 0 at every node j of the guided domain, opening included;
 //  - the opening is a section fixed in the guide frame, d·(r_k − o) = 0, which makes
 //    the opening boundary X_k an unknown;
 //  - optionally β + θ_k − α = 0 at the opening;
-//  - the guide-opening term (P-167): the transverse reaction λ_k at the opening node is
+//  - the guide-opening term (T-26): the transverse reaction λ_k at the opening node is
 //    a concentrated force F0 = −λ_k n at a variable boundary, so the X_k row gains
 //    F0·½(J₋ ∂Ũ/∂ξ|₋ + J₊ ∂Ũ/∂ξ|₊) (= −½ λ_k J_out ∂ũ2/∂ξ|out for a guide along e1).
 //    With it the guide's reaction is purely transverse (the paper's default); without

@@ -2,7 +2,7 @@
 //
 // One pass yields the whole iteration-matrix block J = k ∂r/∂q + d ∂r/∂q̇ + m ∂r/∂q̈:
 // the seed of local unknown j is k·e_j on q_j, d·e_j on q̇_j and m·e_j on q̈_j, so the
-// derivative of r along that seed is column j of J (formulation.md §4, last note).
+// derivative of r along that seed is column j of J (docs/theory.md §T-8.4).
 #pragma once
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>

@@ -1,5 +1,5 @@
 // The uniform interface of everything that contributes equations to a model:
-// elements (beams, masses, bodies), loads and constraints (formulation.md §4, design.md).
+// elements (beams, masses, bodies), loads and constraints (docs/theory.md §T-4, docs/architecture.md).
 #pragma once
 #include <string>
 
@@ -25,7 +25,7 @@ struct ReactionColumn {
   int id;
 };
 
-/// Residual convention (formulation.md §4): r = inertia + internal − external + C_Qᵀλ,
+/// Residual convention (docs/theory.md (T-16), (T-23)): r = inertia + internal − external + C_Qᵀλ,
 /// and for a multiplier row r = C(Q, t). A component adds its share to the unified
 /// residual vector and its tangent blocks to the iteration matrix.
 class Component : public CoordinateOwner {

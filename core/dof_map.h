@@ -2,8 +2,8 @@
 //
 // Objects create coordinates while a model is built and receive stable ids. A
 // coordinate is either free (an unknown) or driven (eliminated: its value, rate and
-// acceleration come from a TimeFunction; formulation.md §4, "a boundary that is
-// prescribed is not an unknown"). After finalize() every coordinate and multiplier has
+// acceleration come from a TimeFunction; docs/theory.md §T-7.1: a boundary that is
+// prescribed is not an unknown). After finalize() every coordinate and multiplier has
 // a *unified index* into the state vectors, laid out as
 //
 //     [ free Q (nFree) | λ (nMult) | driven Q (nDriven) ]

@@ -1,5 +1,5 @@
 // BeamGE2D: the conventional geometrically exact (Simo–Vu-Quoc / Reissner) planar beam
-// with two-node linear elements (formulation.md §1). Nodes may lie anywhere in the
+// with two-node linear elements (docs/theory.md §T-1). Nodes may lie anywhere in the
 // plane: each element's reference angle β comes from its nodes, so straight, inclined,
 // polygonal and circular-arc beams are possible. Displacements are global; θ is the
 // rotation from the reference configuration.

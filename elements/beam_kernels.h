@@ -1,5 +1,5 @@
 // Scalar-templated kernels of the two-node planar Reissner / Simo–Vu-Quoc beam element
-// (formulation.md §1, §3). Templated so that the same code yields residuals (double)
+// (docs/theory.md §T-1, §T-3). Templated so that the same code yields residuals (double)
 // and exact tangents (AutoDiff).
 #pragma once
 #include <cmath>
@@ -14,9 +14,9 @@ namespace slidebeam::kernels {
 /// Inputs: `q` = (u1, u2, θ) at nodes a and b (global frame for BeamGE2D, beam frame for
 /// SlidingBeam2D); `h` = element length in the parameter coordinate [m]; (cb, sb) =
 /// cos/sin of the element's reference angle; `J` = ∂ξ/∂X = l0/l (1 for BeamGE2D).
-/// Strains (P-4..7): r0' = e_β + J Δu/h, ε = t1·r0' − 1, γ = t2·r0', κ = J Δθ/h with
+/// Strains (T-2): r0' = e_β + J Δu/h, ε = t1·r0' − 1, γ = t2·r0', κ = J Δθ/h with
 /// t1 = (cos φ, sin φ), φ = β + θ_mid. Energy W = ½ (h/J) (EA ε² + GA γ² + EI κ²).
-/// Outputs: f = ∂W/∂q (6), W, and lW = l·∂W/∂l (P-151), so that ∂W/∂X_{i+1} = lW/l.
+/// Outputs: f = ∂W/∂q (6), W, and lW = l·∂W/∂l (T-14), so that ∂W/∂X_{i+1} = lW/l.
 template <class S>
 inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta, double cb, double sb, const S* q,
                                  const S& J, const S& hl, S* f, S& W, S& lW);

@@ -1,7 +1,7 @@
 // A point of a beam at fixed ξ, with what concentrated loads and guide reactions need
 // there: the interpolated displacement Ũ(ξ), the average of the one-sided material
 // gradients ½(J₋ ∂Ũ/∂ξ|₋ + J₊ ∂Ũ/∂ξ|₊), and the sensitivity of the material coordinate
-// X(ξ) to the domain boundaries (formulation.md §3, P-112).
+// X(ξ) to the domain boundaries (docs/theory.md §T-5.2, (T-21)).
 //
 // Local layout (16 entries): nodes a, b of the left element eL, nodes a, b of the right
 // element eR (3 coordinates each), then (X_{i+1}, X_i) of eL's domain and of eR's.

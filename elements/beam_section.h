@@ -1,4 +1,4 @@
-// Cross-section properties of a planar shear-deformable beam (formulation.md §1).
+// Cross-section properties of a planar shear-deformable beam (docs/theory.md §T-1).
 #pragma once
 #include <string>
 

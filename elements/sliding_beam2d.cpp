@@ -76,7 +76,7 @@ void SlidingBeam2D::setBoundaryFree(int k, const std::string& by) {
   if (k == 0 || k == numDomains())
     throw InputError(by + ": boundary " + boundaryName(k) + " is an outer boundary of slidingBeam '" + name() +
                      "'; an outer boundary must be a fixed material point or kinematically "
-                     "prescribed, it cannot depend on the deformation (formulation.md §4)");
+                     "prescribed, it cannot depend on the deformation (docs/theory.md §T-4)");
   if (mode_[k] != BoundaryMode::Fixed)
     throw InputError(by + ": boundary " + boundaryName(k) + " of slidingBeam '" + name() +
                      "' is already determined by " + claimedBy_[k]);
@@ -178,7 +178,7 @@ void SlidingBeam2D::checkState(const Eval& ev) const {
       os << "slidingBeam '" << name() << "': domain '" << domains_[i].name << "' "
          << (l <= 0 ? "inverted" : "collapsed") << ": material length " << l << " m is below " << collapseRatio_
          << " of its reference length " << l0
-         << " m; the stretched-coordinate map is singular (formulation.md §7, known limit)";
+         << " m; the stretched-coordinate map is singular (docs/theory.md §T-4, last note)";
       throw NumericalError(os.str(), ev.t);
     }
   }
@@ -203,7 +203,7 @@ Beam2D::Stretch SlidingBeam2D::stretch(int e) const {
   return {elemIdx_[e][6], elemIdx_[e][7], D.xi1 - D.xi0, D.xi0, D.xi1};
 }
 
-// U̇ = ∂Ũ/∂t + (∂Ũ/∂ξ) ṽ with ṽ = [Ẋ_{i+1}(ξ_i − ξ) − Ẋ_i(ξ_{i+1} − ξ)]/l (P-31).
+// U̇ = ∂Ũ/∂t + (∂Ũ/∂ξ) ṽ with ṽ = [Ẋ_{i+1}(ξ_i − ξ) − Ẋ_i(ξ_{i+1} − ξ)]/l (T-9).
 std::array<double, 3> SlidingBeam2D::materialVelocity(int e, double s, const Eval& ev) const {
   double Q[8], Qd[8];
   gather8(e, ev.z, Q);

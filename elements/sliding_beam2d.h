@@ -1,5 +1,5 @@
 // SlidingBeam2D: a geometrically exact shear-deformable planar beam in the stretched,
-// non-material coordinate ξ over n variable domains (formulation.md §2–4).
+// non-material coordinate ξ over n variable domains (docs/theory.md §T-2–T-4).
 //
 // Domain i covers ξ ∈ [ξ_i, ξ_{i+1}] with reference length l_i0 and current material
 // length l_i = X_{i+1} − X_i. The boundaries X_k are coordinates of the model: fixed
@@ -55,7 +55,7 @@ class SlidingBeam2D final : public Beam2D {
   /// Boundary k is X_k = p(t). `by` names the object asking, for messages.
   void setBoundaryKinematic(int k, TimeFunctionPtr p, const std::string& by);
   /// Boundary k becomes an unknown determined by a constraint of object `by`.
-  /// Throws InputError for an outer boundary (formulation.md §4: outer boundaries must
+  /// Throws InputError for an outer boundary (docs/theory.md §T-4: outer boundaries must
   /// be fixed material points or kinematically prescribed) or when already claimed.
   void setBoundaryFree(int k, const std::string& by);
   /// Initial rate Ẋ_k(0) of a free boundary; without it the dynamic solver makes it

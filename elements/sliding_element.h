@@ -1,11 +1,11 @@
-// The sliding-beam element of formulation.md §3–4: a two-node element of domain i in
+// The sliding-beam element of docs/theory.md §T-3–T-4: a two-node element of domain i in
 // the stretched coordinate ξ, with augmented coordinates Q_e = (q, a = X_{i+1}, b = X_i).
 #pragma once
 #include "elements/beam_kernels.h"
 
 namespace slidebeam {
 
-/// Constant element matrices (P-127..132) in factored form. With linear shape functions
+/// Constant element matrices (T-11) in factored form. With linear shape functions
 /// N' = n'ᵀ ⊗ I, n' = (−1, 1)/h, is constant, so every matrix is a Kronecker product with
 /// Iρ = diag(ρA, ρA, ρI) of a 2×2 nodal matrix of rank ≤ 2:
 ///   M = m ⊗ Iρ,  m = (h/6)[[2,1],[1,2]]
@@ -33,7 +33,7 @@ enum SlidingTerms : unsigned {
 
 namespace kernels {
 
-/// Exact Euler–Lagrange residual of one sliding element (formulation.md §4, r_q, r_a,
+/// Exact Euler–Lagrange residual of one sliding element (docs/theory.md (T-17)–(T-19), r_q, r_a,
 /// r_b), including internal forces. Q = (q(6), a, b) with rates and accelerations.
 /// Written with the factored constants: per component c, g_c = Δq_c/h, ġ_c = Δq̇_c/h and
 /// the nodal projections P_v(x) = p_v·x, P_w(x) = p_w·x.
@@ -94,7 +94,7 @@ void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, con
           (-0.5 * ad * ad * rR + ad * ad * rS + (0.5 * bd * bd - ad * bd) * rT) * inv_lll - lW * inv_l;
 }
 
-/// Kinetic energy T_e = ½ Q̇ᵀ M_aug Q̇ (P-141) [J].
+/// Kinetic energy T_e = ½ Q̇ᵀ M_aug Q̇ (T-12) [J].
 inline double slidingKinetic(const SlidingElementConstants& E, const double* irho, const double* Q, const double* Qd) {
   const double *q = Q, *qd = Qd;
   const double l = Q[6] - Q[7], ad = Qd[6], bd = Qd[7], nb = 1.0 / E.h;

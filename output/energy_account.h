@@ -1,4 +1,4 @@
-// Energy balance of a run (formulation.md §5, §7.1): kinetic and strain energy, and the
+// Energy balance of a run (docs/theory.md §T-9): kinetic and strain energy, and the
 // work done on the model by each work channel — loads, supports (driven coordinates
 // and support constraints) and guides (the guide-opening term).
 //

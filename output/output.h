@@ -1,6 +1,6 @@
 // Writes what a run produces: sensors.csv rows and VTK frames at the requested times,
 // and keeps the energy account when a sensor needs it. Solvers report accepted states;
-// the output decides what to write (design.md, "Interfaces other tools depend on").
+// the output decides what to write (README, "Running a scene", and docs/scene-format.md).
 #pragma once
 #include <memory>
 #include <string>

@@ -1,4 +1,4 @@
-// Scene loading: XML → Scene through one factory per tag (design.md, "Scene loader").
+// Scene loading: XML → Scene through one factory per tag (docs/architecture.md, "Scene layer").
 #pragma once
 #include <functional>
 #include <map>

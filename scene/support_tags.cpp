@@ -29,7 +29,7 @@ void sectionTag(const Tag& t, SceneBuilder& b) {
   if (k == 0 || k == beam.numDomains())
     t.fail("at", "'" + t.str("at") +
                      "' is an outer boundary: a spatially fixed section would make it depend on "
-                     "the deformation, which the formulation does not allow (formulation.md §4); hold a material end "
+                     "the deformation, which the formulation does not allow (docs/theory.md §T-4); hold a material end "
                      "with <movingSupport> or <fix> instead");
   b.model().add<MovingSupport>(name, beam, beam.boundaryXi(k), sectionFrame(beam, t.number("x")),
                                MovingSupport::Options{});

@@ -1,4 +1,4 @@
-// Consistent initial rates and accelerations (formulation.md §6). Constraint time
+// Consistent initial rates and accelerations (docs/theory.md §T-8.3). Constraint time
 // derivatives are taken along the trajectory z(τ) = z + τ ż (+ driven coordinates on
 // their functions) by central differences of the constraint rows C(z(τ), t + τ).
 #include <Eigen/Dense>

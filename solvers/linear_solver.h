@@ -1,6 +1,6 @@
 // Sparse direct solution of the (unsymmetric, saddle-point) iteration matrix.
 // The symbolic analysis (ordering) is done once per pattern; numeric factorizations
-// reuse it (formulation.md §6).
+// reuse it (docs/theory.md §T-7.2).
 #pragma once
 #include <memory>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // Static equilibrium r(Q, 0, 0, λ, t0) = 0, C = 0 by Newton's method with load
-// increments (formulation.md §6). Domain boundaries that are unknowns are solved for
+// increments (docs/theory.md §T-8.1). Domain boundaries that are unknowns are solved for
 // too: statics decides which material point sits at a guide opening.
 #pragma once
 #include <functional>

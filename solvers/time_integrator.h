@@ -39,7 +39,7 @@ class TimeIntegrator {
 
   /// Makes the state consistent at s.t: rates of coordinates flagged by the model
   /// (free domain boundaries) from the velocity constraints, then accelerations and
-  /// multipliers from the saddle-point system (formulation.md §6). Throws NumericalError.
+  /// multipliers from the saddle-point system (docs/theory.md §T-8.3). Throws NumericalError.
   void initialize(State& s);
   /// Advances s by one nominal step (with halvings if allowed). Throws NumericalError.
   void step(State& s);

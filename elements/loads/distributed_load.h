@@ -1,11 +1,11 @@
 // Dead load per unit reference length, (f1 [N/m], f2 [N/m], m [N m/m]) in the global
 // frame, on a whole beam or on a range of domains of a SlidingBeam2D.
 //
-// On a sliding beam its potential is W_ext = Σ_e (l/l0) ∫ f·Ũ dξ (formulation.md §3),
+// On a sliding beam its potential is W_ext = Σ_e (l/l0) ∫ f·Ũ dξ (docs/theory.md (T-15), §T-5.1),
 // which depends on the boundaries through l. When the load covers only some domains, the
 // boundaries of that range move relative to the material; the load must not do work by
 // moving, so the range's ends get the terms r_{X_end} += f·Ũ(ξ_end), r_{X_start} −= f·Ũ(ξ_start)
-// that cancel the Leibniz part of δW (P-105..112). Over the whole beam they cancel pairwise.
+// that cancel the Leibniz part of δW (T-20). Over the whole beam they cancel pairwise.
 #pragma once
 #include <array>
 

@@ -1,6 +1,6 @@
 // Concentrated dead force (F1, F2 [N], global) and moment M [N m] on a beam at fixed ξ.
 // On a sliding beam the material point under a fixed ξ changes with the boundaries: the
-// load's virtual work is F·(δŨ(ξ) − U' δX(ξ)) (formulation.md §3, P-112), so the domain
+// load's virtual work is F·(δŨ(ξ) − U' δX(ξ)) (docs/theory.md §T-5.2, (T-21)), so the domain
 // boundary rows gain +F·Ū' ∂X(ξ)/∂X_k, with Ū' the average of the one-sided gradients.
 #pragma once
 #include "elements/beam_point.h"

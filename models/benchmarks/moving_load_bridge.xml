@@ -1,7 +1,7 @@
 <!-- A simply supported beam (pinned at both ends, axially free at the right) crossed at
      constant speed v by a dead vertical force P. The force sits at the interior boundary
      of a two-domain SlidingBeam2D (xi-lengths L/2 each) whose material coordinate is
-     prescribed, X_2(t) = x0 + v t, starting at X_2(0) = x0 != xi_2 (formulation.md §2):
+     prescribed, X_2(t) = x0 + v t, starting at X_2(0) = x0 != xi_2 (docs/theory.md §T-2):
      the mesh follows the load and both domains stay resolved. At x = 9.5 m the force is
      removed and the boundary is stopped smoothly (constant deceleration over 0.5/v s),
      followed by 0.5 s of free vibration. Reference: the modal series (Fryba), in

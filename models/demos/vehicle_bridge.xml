@@ -3,7 +3,7 @@
      a wheel (a light body at the same horizontal position) through a vertical
      spring-damper, and the wheel runs on the beam: a MovingSupport on the wheel holds
      the material point under it (the interior boundary X_2 follows the wheel) and
-     transmits the contact force, with the concentrated-load term of formulation.md §3.
+     transmits the contact force, with the concentrated-load term of docs/theory.md §T-5.3.
      The vehicle starts from rest on the statically deflected bridge and reaches the
      speed v over Tr with a cosine ramp: the material must be at rest while the mesh
      (X_2) starts to move, which it is only if the mesh starts from rest too. -->

@@ -1,4 +1,4 @@
-<!-- Axial rod of formulation.md §7.1 (paper §4.2) with conventional BeamGE2D elements:
+<!-- Axial rod of docs/theory.md §T-11.1 (paper §4.2) with conventional BeamGE2D elements:
      L = 2 m, EA = 100 N, rhoA = 2 kg/m; a uniform load f1 = 10 N/m and a tip force
      F1 = -5 N applied suddenly at t = 0 to the rod at rest; left end fixed, transverse
      displacement and rotation held at zero. Reference: the exact modal solution

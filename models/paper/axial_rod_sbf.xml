@@ -1,4 +1,4 @@
-<!-- Axial rod of formulation.md §7.1 (paper §4.2) with the sliding-beam formulation:
+<!-- Axial rod of docs/theory.md §T-11.1 (paper §4.2) with the sliding-beam formulation:
      three variable domains of xi-lengths 1, 0.5, 0.5 m (n/2, n/4, n/4 elements). The
      outer boundaries are the material ends; the interior ones are spatially fixed
      sections at x = 1 m and x = 1.5 m, so the material slides through those nodes.

@@ -1,4 +1,4 @@
-<!-- Axially moving beam with a lifted support (formulation.md §7.3, paper §4.4 after
+<!-- Axially moving beam with a lifted support (docs/theory.md §T-11.3, paper §4.4 after
      Vetyukov 2018). Supports at x = 0 and x = D = 1 m; material pre-strained by
      eps0 = 0.1 is supplied at v0 (reference length per second) through both supports;
      the right support is lifted by h(t) = h0 (1 - cos(pi t/T))/2 during T, then held.

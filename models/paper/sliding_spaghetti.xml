@@ -1,4 +1,4 @@
-<!-- Extended sliding spaghetti, dynamics (formulation.md §7.2, paper §4.3): from the
+<!-- Extended sliding spaghetti, dynamics (docs/theory.md §T-11.2, paper §4.3): from the
      static state under f2 = -200 N/m, the left tip is pulled back with the prescribed
      acceleration s'' = -2 a0 t/T (t < T/2), -2 a0 (1 - t/T) (T/2 <= t < T), 0 after, so
      that the beam is retrieved into the guide at 1 m/s after T = 2 s.

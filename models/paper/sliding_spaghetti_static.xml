@@ -1,4 +1,4 @@
-<!-- Extended sliding spaghetti, static state (formulation.md §7.2, paper §4.3).
+<!-- Extended sliding spaghetti, static state (docs/theory.md §T-11.2, paper §4.3).
      A 6 m beam, 1 m inside a straight rigid guide along e1 (opening at x = 1 m), 5 m
      outside, deflected by its weight f2 = -200 N/m per reference length. The opening's
      material point X_2 is an unknown. Reference (600 elements): u1(L) = -0.548784 m,

@@ -1,4 +1,4 @@
-// The axial rod (formulation.md §7.1) with BeamGE2D elements against its exact modal
+// The axial rod (docs/theory.md §T-11.1) with BeamGE2D elements against its exact modal
 // solution, and the trapezoidal rule's energy balance.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The axial rod with three variable domains (formulation.md §7.1): SBF against GEBT on
+// The axial rod with three variable domains (docs/theory.md §T-11.1): SBF against GEBT on
 // equal reference nodes, the displacement at the spatially fixed sections against the
 // exact solution, and the energy balance, which fails when one transport term is lost.
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ TEST(AxialRodSbf, AgreesWithGebtAndTheDifferenceShrinksUnderRefinement) {
               diff[2]);
   EXPECT_LT(diff[1], diff[0]);
   EXPECT_LT(diff[2], diff[1]);
-  // The independent prototype of formulation.md §7.1 finds 4.3e-4 (n = 64), 1.6e-4 (256).
+  // The independent prototype of docs/theory.md §T-11.1 finds 4.3e-4 (n = 64), 1.6e-4 (256).
   EXPECT_LT(diff[1], 6e-4);
   EXPECT_LT(diff[2], 2.5e-4);
 }
@@ -74,7 +74,7 @@ TEST(AxialRodSbf, EnergyIsConservedAndATransportTermIsEssential) {
   std::printf("[table] axial rod SBF n=64 relative energy drift: full %.2e, without (l'/l0) M q' %.2e\n", full,
               noStretch);
   // The trapezoidal rule is not exactly conservative for the (nonlinear) moving mesh:
-  // the drift is second order in dt, about 1e-5 here (formulation.md §7.1).
+  // the drift is second order in dt, about 1e-5 here (docs/theory.md §T-11.1).
   EXPECT_LT(full, 1e-4);
   EXPECT_GT(noStretch, 100 * full);
   EXPECT_GT(noStretch, 1e-3);

@@ -1,4 +1,4 @@
-// Axially moving beam with a lifted support (formulation.md §7.3) against a second
+// Axially moving beam with a lifted support (docs/theory.md §T-11.3) against a second
 // formulation at v0 = 0, the effect of the transport speed, and small vibrations of a
 // travelling span against the classical travelling-string frequencies.
 #include <gtest/gtest.h>

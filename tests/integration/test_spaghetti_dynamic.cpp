@@ -1,4 +1,4 @@
-// Dynamic extended sliding spaghetti (formulation.md §7.2): retrieval into the guide,
+// Dynamic extended sliding spaghetti (docs/theory.md §T-11.2): retrieval into the guide,
 // growing tip vibration, time-step convergence and the energy balance with and without
 // the guide-opening term (§5).
 #include <gtest/gtest.h>

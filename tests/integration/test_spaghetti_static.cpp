@@ -1,4 +1,4 @@
-// Static extended sliding spaghetti (formulation.md §7.2) against the paper's converged
+// Static extended sliding spaghetti (docs/theory.md §T-11.2) against the paper's converged
 // values, with and without the guide-opening term (§5).
 #include <gtest/gtest.h>
 

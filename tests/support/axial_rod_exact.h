@@ -1,4 +1,4 @@
-// Exact solution of the fixed–free rod (formulation.md §7.1) under a uniform load f and a
+// Exact solution of the fixed–free rod (docs/theory.md §T-11.1) under a uniform load f and a
 // tip force F applied suddenly at t = 0: u = u_s(X) − Σ a_n sin(k_n X) cos(c k_n t),
 // k_n = (2n−1)π/(2L), c² = EA/ρA. The tip-force part sums in closed form to a pair of
 // triangle waves (d'Alembert); the load part converges like n⁻³ and is summed.

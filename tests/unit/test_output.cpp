@@ -1,4 +1,4 @@
-// Output formats of design.md: sensors.csv (header, digits, one static row, no repeated
+// Output formats other tools rely on (README, docs/scene-format.md): sensors.csv (header, digits, one static row, no repeated
 // t) and the ParaView series, read back with VTK's own XML readers.
 #include <gtest/gtest.h>
 

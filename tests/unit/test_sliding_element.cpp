@@ -1,4 +1,4 @@
-// The sliding-beam element (formulation.md §3–4): exact Euler–Lagrange residual, exact
+// The sliding-beam element (docs/theory.md §T-3–T-4): exact Euler–Lagrange residual, exact
 // tangents, symmetric augmented mass matrix equal to the Hessian of the kinetic energy.
 #include <gtest/gtest.h>
 
