@@ -19,15 +19,23 @@ function(slidebeam_target_options target)
   endif()
 endfunction()
 
-# A library of one layer: sources, the source root as include directory while building
+# A library of one layer: sources, its own folder as include directory while building
 # and include/slidebeam once installed, and the alias slidebeam::<name>.
 function(slidebeam_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(slidebeam_${name} STATIC ${L_SOURCES})
   add_library(slidebeam::${name} ALIAS slidebeam_${name})
   set_target_properties(slidebeam_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  # Each layer publishes only its own folder: build/layers/<name>/<name> links to it.
+  # A layer therefore sees its own headers and those of the layers it links, and an
+  # include that runs upwards does not compile (tools/check_layers.sh says why).
+  set(_dir ${PROJECT_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${_dir})
+  if(NOT EXISTS ${_dir}/${name})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${name} ${_dir}/${name} SYMBOLIC)
+  endif()
   target_include_directories(slidebeam_${name} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slidebeam>)
+    $<BUILD_INTERFACE:${_dir}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slidebeam>)
   target_compile_features(slidebeam_${name} PUBLIC cxx_std_20)
   target_link_libraries(slidebeam_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
   slidebeam_target_options(slidebeam_${name})

@@ -1,5 +1,5 @@
-// Output formats other tools rely on (README, docs/scene-format.md): sensors.csv (header, digits, one static row, no repeated
-// t) and the ParaView series, read back with VTK's own XML readers.
+// Output formats other tools rely on (README, docs/scene-format.md): sensors.csv (header, digits, one static row, no
+// repeated t) and the ParaView series, read back with VTK's own XML readers.
 #include <gtest/gtest.h>
 
 #include <fstream>
