@@ -1,10 +1,16 @@
-// The slidebeam command-line program: `slidebeam run SCENE` and `slidebeam check SCENE`.
+// The slidebeam command-line program: `slidebeam run SCENE`, `slidebeam check SCENE` and
+// `slidebeam study SCENE --vary ... --reduce ...`.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <csignal>
 
+#include <unistd.h>
+
+#include <climits>
+
 #include "apps/run.h"
+#include "apps/study/study.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -27,6 +33,20 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a scene without solving");
   check->add_option("scene", checkPath, "scene file (XML)")->required();
   check->add_option("--set", checkSets, "override a scene parameter, NAME=VALUE (repeatable)");
+  slidebeam::study::StudyOptions so;
+  std::vector<std::string> studySets;
+  auto* study = app.add_subcommand("study", "run a scene over varied parameters and reduce every run to a row");
+  study->add_option("scene", so.scene, "scene file (XML)")->required();
+  study->add_option("--vary", so.vary, "NAME=a:b:step | NAME=x,y,z | NAME=random(lo,hi) | @TABLE.csv (repeatable)");
+  study->add_option("--reduce", so.reduce, "NAME=EXPRESSION over sensor columns, e.g. peak=max(abs(mid.u2))");
+  study->add_option("--out", so.outDir, "study directory (study.csv, study.json, runs/)")->required();
+  study->add_option("-j,--jobs", so.jobs, "local processes (default: all cores)");
+  study->add_option("--keep", so.keep, "what to keep of each run: none, sensors (default) or all");
+  study->add_flag("--resume", so.resume, "skip the runs already in study.csv");
+  study->add_option("--samples", so.samples, "number of random draws (with NAME=random(lo,hi))");
+  study->add_option("--seed", so.seed, "seed of the random draws");
+  study->add_option("--set", studySets, "override a scene parameter for every run, NAME=VALUE");
+  study->add_flag("--quiet", so.quiet, "no progress");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -48,6 +68,16 @@ int main(int argc, char** argv) {
     slidebeam::Overrides ov;
     if (!parseSets(checkSets, ov)) return slidebeam::kInputError;
     return slidebeam::checkScene(checkPath, ov);
+  }
+  if (*study) {
+    if (!parseSets(studySets, so.sets)) return slidebeam::kInputError;
+    char exe[PATH_MAX] = {0};
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    so.program = n > 0 ? std::string(exe, static_cast<std::size_t>(n)) : std::string(argv[0]);
+    for (int i = 0; i < argc; ++i) so.command += (i ? " " : "") + std::string(argv[i]);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    return slidebeam::study::runStudy(so, &g_stop);
   }
   if (!parseSets(sets, ro.overrides)) return slidebeam::kInputError;
   std::signal(SIGINT, onSignal);

@@ -2,6 +2,11 @@
 option(SLIDEBEAM_OPENMP "Parallel element loops with OpenMP when available" ON)
 include(LibraryDependencies)
 find_package(CLI11 REQUIRED)
+# Studies across machines (slidebeam study under mpirun/srun): Open MPI when found.
+option(SLIDEBEAM_MPI "Distribute studies over MPI ranks when MPI is found" ON)
+if(SLIDEBEAM_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # VTK: ParaView's own VTK (paraview-dev) so that python3-paraview (pvbatch) can coexist.
 # Only the tests read the series back through VTK (one translation unit).

@@ -10,6 +10,7 @@ PKGS=(
   libgtest-dev libmuparser-dev libcli11-dev libbenchmark-dev
   python3-matplotlib python3-numpy
   clang-format
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -1,6 +1,7 @@
 #include "tests/support/model_run.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,24 +24,71 @@ std::vector<double> Csv::col(const std::string& name) const {
   throw std::runtime_error("sensors.csv has no column '" + name + "'");
 }
 
+namespace {
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> f;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        cur += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      f.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+double cellValue(const std::string& cell) {
+  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  return *end == '\0' ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 Csv readCsv(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot read " + path);
   Csv c;
   std::string line;
   std::getline(f, line);
-  std::stringstream hs(line);
-  std::string cell;
-  while (std::getline(hs, cell, ',')) c.header.push_back(cell);
+  c.header = splitCsvLine(line);
   while (std::getline(f, line)) {
     std::vector<double> r;
-    std::stringstream ls(line);
-    while (std::getline(ls, cell, ','))
-      r.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
+    for (const auto& cell : splitCsvLine(line)) r.push_back(cellValue(cell));
     while (r.size() < c.header.size()) r.push_back(std::numeric_limits<double>::quiet_NaN());
     c.rows.push_back(r);
   }
   return c;
+}
+
+long readCsvIfValid(const std::string& path) {
+  try {
+    return static_cast<long>(readCsv(path).size());
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+std::string formatNumber(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
 }
 
 std::string sourcePath(const std::string& rel) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/" + rel; }

@@ -16,7 +16,13 @@ struct Csv {
   std::size_t size() const { return rows.size(); }
 };
 
+/// Reads a CSV file with a header (RFC 4180 quoting; cells that are not numbers, such
+/// as a study's status and reason, read as NaN).
 Csv readCsv(const std::string& path);
+/// Rows of a CSV file, or -1 while it does not exist or cannot be read.
+long readCsvIfValid(const std::string& path);
+/// A number as `--set` text, exactly (17 significant digits).
+std::string formatNumber(double x);
 /// Absolute path of a file under the source tree ("models/paper/x.xml").
 std::string sourcePath(const std::string& rel);
 /// Runs a model with overrides into a fresh temporary directory (returned through
