@@ -97,9 +97,12 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         }
         eta = theta < 1.0 ? theta / (1.0 - theta) : 1e6;
         if (theta > opt_.refreshRate) refreshNext_ = true;
-        // A stale matrix that contracts slowly is refreshed at the current iterate
-        // (from here the iteration converges quadratically).
-        if (opt_.modified && !fresh_ && theta > 0.2) {
+        // A matrix that contracts slowly is refreshed at the current iterate (from here
+        // the iteration converges quadratically): a stale one at once, a fresh one from
+        // the third iteration on (the matrix of the start point of a strongly nonlinear
+        // step; e.g. the moving-load bridge at v > 38 m/s crawled at θ ≈ 0.46 to the
+        // iteration limit).
+        if (opt_.modified && theta > 0.2 && (!fresh_ || it >= 3)) {
           x += dx_;
           refresh(p, x);
           prev = 0;

@@ -403,7 +403,8 @@ int runLocal(PreparedStudy& s, const std::atomic<bool>* stop) {
     if (!o.quiet) std::fprintf(stderr, "study: %ld of %zu runs done (%ld failed)\r", done, pending.size(), failed);
   }
   s.flush();
-  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (!o.quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  if (!o.quiet) std::fprintf(stderr, "study: %ld runs done, %ld failed\n", done, failed);
   return (stop && stop->load()) ? 130 : 0;
 }
 

@@ -67,8 +67,15 @@ int coordinator(PreparedStudy& s, int size, const std::atomic<bool>* stop) {
   }
   long done = 0;
   while (busy > 0) {
+    // Poll rather than block: a blocking probe spins in Open MPI and would take a core
+    // from the workers on an oversubscribed machine.
     MPI_Status st;
-    MPI_Probe(MPI_ANY_SOURCE, kResult, MPI_COMM_WORLD, &st);
+    int ready = 0;
+    for (;;) {
+      MPI_Iprobe(MPI_ANY_SOURCE, kResult, MPI_COMM_WORLD, &ready, &st);
+      if (ready) break;
+      usleep(2000);
+    }
     int n = 0;
     MPI_Get_count(&st, MPI_CHAR, &n);
     std::string msg(static_cast<std::size_t>(n), '\0');
@@ -87,7 +94,8 @@ int coordinator(PreparedStudy& s, int size, const std::atomic<bool>* stop) {
   long none = -1;
   for (int r = 1; r < size; ++r) MPI_Send(&none, 1, MPI_LONG, r, kStop, MPI_COMM_WORLD);
   s.flush();
-  if (!s.options().quiet) std::fprintf(stderr, "\n");
+  if (!s.options().quiet)
+    std::fprintf(stderr, "%sstudy: %ld runs done on %d ranks\n", isatty(STDERR_FILENO) ? "\n" : "", done, size);
   return (stop && stop->load()) ? 130 : 0;
 }
 

@@ -117,10 +117,12 @@ TEST(Newton, ModifiedNewtonRefreshesAStaleMatrixThatContractsSlowly) {
   s.solve(p, x);
   ASSERT_EQ(s.stats().jacobians, 1);
   p.b *= 20.0;  // x ≈ 0.2, where 3c x² ≈ 0.5: the stale matrix contracts at θ > 0.2
+  const long iterationsBefore = s.stats().iterations;
   s.solve(p, x);
-  // Refreshed once, at the current iterate. (The fresh matrix then contracts at θ ≈ 0.34
-  // and is kept to convergence: only stale matrices are refreshed within a solve.)
-  EXPECT_EQ(s.stats().jacobians, 2);
+  // Refreshed at the current iterate, and again while the fresh matrix still contracts
+  // slower than 0.2: the iteration turns into Newton's and ends in a few iterations.
+  EXPECT_GE(s.stats().jacobians, 2);
+  EXPECT_LT(s.stats().iterations - iterationsBefore, 10);
   Eigen::VectorXd r;
   p.residual(x, r);
   EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9);
