@@ -17,7 +17,27 @@ std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop.store(true); }
 }  // namespace
 
+namespace {
+int cli(int argc, char** argv);
+}  // namespace
+
+// Nothing escapes: every error becomes a message and an exit code (never an abort).
 int main(int argc, char** argv) {
+  try {
+    return cli(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "slidebeam: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slidebeam: error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "slidebeam: unknown error\n");
+  }
+  return slidebeam::kOtherError;
+}
+
+namespace {
+
+int cli(int argc, char** argv) {
   CLI::App app{"slidebeam: sliding structures and axially moving beams"};
   app.require_subcommand(1);
   slidebeam::RunOptions ro;
@@ -60,6 +80,11 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "--set %s: expected NAME=VALUE\n", s.c_str());
         return false;
       }
+      for (const auto& [name, value] : out)
+        if (name == s.substr(0, eq)) {
+          std::fprintf(stderr, "--set %s: '%s' is already set (to %s)\n", s.c_str(), name.c_str(), value.c_str());
+          return false;
+        }
       out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
     }
     return true;
@@ -84,3 +109,5 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   return slidebeam::runScene(ro, &g_stop);
 }
+
+}  // namespace

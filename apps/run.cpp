@@ -1,5 +1,9 @@
 #include "apps/run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +11,8 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <vector>
 
 #include "apps/progress.h"
 #include "core/errors.h"
@@ -34,24 +40,67 @@ std::string jsonString(const std::string& s) {
 
 // run.json: the status of the run next to its outputs (completed, failed, interrupted,
 // or running while it goes on), with the reason, the last time reached and the counts.
-void writeStatus(const std::string& dir, const std::string& status, const std::string& reason, double t,
+bool writeStatus(const std::string& dir, const std::string& status, const std::string& reason, double t,
                  const RunCounters& c, double wall, const std::string& scene, const std::string& csv,
                  const std::string& pvd) {
   const std::string path = dir + "/run.json", tmp = path + ".tmp";
+  std::ostringstream body;
+  char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
+      "  \"jacobianUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n  \"solverSeconds\": %.6g,\n",
+      t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings, wall, c.solverSeconds);
+  body << "{\n  \"status\": " << jsonString(status) << ",\n  \"reason\": " << jsonString(reason) << ",\n"
+       << "  \"scene\": " << jsonString(scene) << ",\n"
+       << buf << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
+  // Written whole to a temporary and renamed over run.json: a failed write (a full disk,
+  // a directory in the way, the output directory removed) keeps the previous run.json.
+  bool ok;
   {
-    std::ofstream f(tmp);
-    char buf[512];
-    std::snprintf(
-        buf, sizeof buf,
-        "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
-        "  \"jacobianUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n  \"solverSeconds\": %.6g,\n",
-        t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings, wall, c.solverSeconds);
-    f << "{\n  \"status\": " << jsonString(status) << ",\n  \"reason\": " << jsonString(reason) << ",\n"
-      << "  \"scene\": " << jsonString(scene) << ",\n"
-      << buf << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << body.str();
+    f.flush();
+    ok = static_cast<bool>(f);
   }
-  fs::rename(tmp, path);
+  std::error_code ec;
+  if (ok) fs::rename(tmp, path, ec);
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    std::fprintf(stderr, "slidebeam: %s could not be written; the previous run.json, if any, is kept\n", path.c_str());
+    return false;
+  }
+  return true;
 }
+
+// An exclusive lock on DIR/.slidebeam.lock while a run writes to DIR: a second run into
+// the same directory is refused. Released when the run ends (or the process dies).
+class OutputLock {
+ public:
+  OutputLock() = default;
+  explicit OutputLock(const std::string& dir) {
+    const std::string lock = dir + "/.slidebeam.lock";
+    fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError("output directory '" + dir + "': cannot create " + lock);
+    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      close(fd_);
+      fd_ = -1;
+      throw InputError("output directory '" + dir + "' is in use by another slidebeam run; use another --out");
+    }
+  }
+  ~OutputLock() {
+    if (fd_ >= 0) close(fd_);
+  }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+  OutputLock& operator=(OutputLock&& o) noexcept {
+    std::swap(fd_, o.fd_);
+    return *this;
+  }
+
+ private:
+  int fd_ = -1;
+};
 
 std::string prepareOutputDir(const RunOptions& opt, const Scene& scene) {
   const std::string dir = opt.outDir.empty() ? "output/" + scene.stem : opt.outDir;
@@ -147,8 +196,10 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [wall0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   std::string dir;
+  OutputLock lock;
   try {
     dir = prepareOutputDir(opt, scene);
+    lock = OutputLock(dir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
@@ -180,7 +231,9 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
     std::fprintf(stderr, "\n%s\n", r.reason.c_str());
   else if (r.failure == FailureKind::Other)
     std::fprintf(stderr, "\nslidebeam: error: %s\n", r.reason.c_str());
-  writeStatus(dir, statusName(r.status), r.reason, r.time, r.counters, wall(), opt.scene, obs.csv(), obs.pvd());
+  if (!writeStatus(dir, statusName(r.status), r.reason, r.time, r.counters, wall(), opt.scene, obs.csv(), obs.pvd()) &&
+      code == kOk)
+    code = kOtherError;
   if (!opt.quiet) {
     const auto& c = r.counters;
     std::printf("%s: %s at t = %.6g s\n", scene.name.c_str(), statusName(r.status), r.time);

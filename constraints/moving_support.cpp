@@ -80,12 +80,16 @@ void MovingSupport::draw(const Eval& e, Drawing& d) const {
   d.addCell(Drawing::CellType::Polygon, {p0, p1, p2});
 }
 
+// The active rows only: a row the support does not have would be an empty column.
 std::vector<std::string> MovingSupport::reactionFields() const {
-  return {"lambda_axial", "lambda_transverse", "lambda_rotation"};
+  static const char* names[3] = {"lambda_axial", "lambda_transverse", "lambda_rotation"};
+  std::vector<std::string> f;
+  for (FrameRowKind k : rows_) f.push_back(names[static_cast<int>(k)]);
+  return f;
 }
 
 double MovingSupport::reaction(int id, const Eval& e, const double*) const {
-  return lambda(static_cast<FrameRowKind>(id), e).value_or(std::numeric_limits<double>::quiet_NaN());
+  return lambda(rows_.at(id), e).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 FrameSpec sectionFrame(const SlidingBeam2D& beam, double x) {

@@ -41,7 +41,7 @@ class MovingSupport final : public Component {
   void draw(const Eval& e, Drawing& d) const override;
   std::string multiplierLabel(int i) const override;
   /// Reactions lambda_axial, lambda_transverse, lambda_rotation [N, N m]: the multipliers
-  /// of the rows (NaN, an empty cell, for an inactive row).
+  /// of the active rows (a sensor cannot ask for a row the support does not have).
   std::vector<std::string> reactionFields() const override;
   double reaction(int id, const Eval& e, const double* residual) const override;
   /// Multiplier of a row, or nullopt if that row is inactive.

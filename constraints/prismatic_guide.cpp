@@ -1,5 +1,7 @@
 #include "constraints/prismatic_guide.h"
 
+#include <sstream>
+
 #include <cmath>
 
 #include "constraints/constraint_row.h"
@@ -109,6 +111,42 @@ double PrismaticGuide::reaction(int id, const Eval& e, const double*) const {
     case 1: return lambdaOpening(e);
     case 2: return normalForce(e);
     default: return openingTermForce(e);
+  }
+}
+
+namespace {
+
+// C of one row at the state of e (double precision).
+double rowValue(const PointOnFrame& p, const FrameSpec& f, FrameRowKind kind, const Eval& e) {
+  double x[PointOnFrame::N - 1], dC[PointOnFrame::N - 1], C = 0;
+  for (int i = 0; i < PointOnFrame::N - 1; ++i) x[i] = p.idx[i] >= 0 ? e.z[p.idx[i]] : 0.0;
+  kernels::pointOnFrameRow(p, f, kind, x, e.t, C, dC);
+  return C;
+}
+
+}  // namespace
+
+void PrismaticGuide::checkInitial(const Eval& e) const {
+  const double tol = 1e-9 * std::max(1.0, beam_.xiEnd() - beam_.xiBegin());
+  for (std::size_t i = 0; i < trans_.size(); ++i) {
+    const double off = rowValue(trans_[i], frame_, FrameRowKind::Transverse, e);
+    if (std::abs(off) > tol) {
+      std::ostringstream os;
+      os.precision(6);
+      os << "prismaticGuide '" << name() << "': node " << nodes_[i] << " of slidingBeam '" << beam_.name() << "' is "
+         << off << " m off the guide's line at the start; align the guide (opening, direction) with the "
+         << "beam's guided part";
+      throw InputError(os.str());
+    }
+  }
+  if (opt_.fixRotation) {
+    const double off = rowValue(rot_, frame_, FrameRowKind::Rotation, e);
+    if (std::abs(off) > 1e-9) {
+      std::ostringstream os;
+      os << "prismaticGuide '" << name() << "': the beam's angle at the opening differs from the guide's by " << off
+         << " rad at the start (fixRotation)";
+      throw InputError(os.str());
+    }
   }
 }
 

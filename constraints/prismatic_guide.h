@@ -34,6 +34,10 @@ class PrismaticGuide final : public Component {
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   WorkChannel workChannel() const override { return WorkChannel::Guide; }
+  /// Throws InputError when the guided nodes do not lie on the guide's line at the
+  /// start (a misaligned guide would pull the beam onto it), or, with fixRotation, when
+  /// the beam's angle at the opening differs from the guide's.
+  void checkInitial(const Eval& e) const override;
   void draw(const Eval& e, Drawing& d) const override;
   std::string multiplierLabel(int i) const override;
 

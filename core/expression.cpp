@@ -62,11 +62,45 @@ double ParameterSet::get(const std::string& name) const {
   return it->second;
 }
 
+namespace {
+
+// muparser reads "a,b" at the top level as a list whose value is b: "-1,5" would be 5.
+// A comma is allowed only between the arguments of a function.
+void rejectTopLevelComma(const std::string& text) {
+  int depth = 0;
+  for (char c : text) {
+    if (c == '(')
+      ++depth;
+    else if (c == ')')
+      --depth;
+    else if (c == ',' && depth <= 0)
+      throw InputError("'" + shortText(text) +
+                       "': a comma is not a decimal separator (write 1.5) and separates only the arguments of a "
+                       "function");
+  }
+}
+
+}  // namespace
+
+std::string exactNumber(double x) {
+  char b[40];
+  for (int p = 6; p <= 17; ++p) {
+    std::snprintf(b, sizeof b, "%.*g", p, x);
+    if (std::strtod(b, nullptr) == x) break;
+  }
+  return b;
+}
+
+std::string shortText(const std::string& text) {
+  return text.size() <= 120 ? text : text.substr(0, 100) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 Expression::Expression(const std::string& text, const ParameterSet& params, const std::vector<std::string>& variables)
     : text_(text),
       parser_(std::make_unique<mu::Parser>()),
       vars_(variables.size(), 0.0),
       uses_(variables.size(), false) {
+  rejectTopLevelComma(text);
   try {
     defineCommon(*parser_);
     for (const auto& [name, value] : params.values()) parser_->DefineConst(name, value);
@@ -87,7 +121,7 @@ Expression::Expression(const std::string& text, const ParameterSet& params, cons
       std::string near = nearestName(tok, names);
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
     }
-    throw InputError("expression '" + text + "': " + msg);
+    throw InputError("expression '" + shortText(text) + "': " + msg);
   }
 }
 
@@ -100,9 +134,9 @@ double Expression::operator()(const std::vector<double>& values) const {
   try {
     v = parser_->Eval();
   } catch (mu::ParserError& e) {
-    throw InputError("expression '" + text_ + "': " + e.GetMsg());
+    throw InputError("expression '" + shortText(text_) + "': " + e.GetMsg());
   }
-  if (!std::isfinite(v)) throw InputError("expression '" + text_ + "' is not finite");
+  if (!std::isfinite(v)) throw InputError("expression '" + shortText(text_) + "' is not finite");
   return v;
 }
 
@@ -112,11 +146,12 @@ double Expression::at(double v) const {
   try {
     r = parser_->Eval();
   } catch (mu::ParserError& e) {
-    throw NumericalError("expression '" + text_ + "': " + e.GetMsg());
+    throw NumericalError("expression '" + shortText(text_) + "': " + e.GetMsg());
   }
   // A value of the variable where the function is not defined: the expression itself
   // was checked when it was read, so this is a failure of the run at that value.
-  if (!std::isfinite(r)) throw NumericalError("expression '" + text_ + "' is not finite at " + std::to_string(v));
+  if (!std::isfinite(r))
+    throw NumericalError("expression '" + shortText(text_) + "' is not finite at " + std::to_string(v));
   return r;
 }
 

@@ -58,5 +58,10 @@ double evaluate(const std::string& text, const ParameterSet& params);
 /// Name suggestion helper: the candidate with the smallest edit distance, or "" if none
 /// is close enough to be useful.
 std::string nearestName(const std::string& name, const std::vector<std::string>& candidates);
+/// A number for messages, with as many digits as it takes to tell it from its
+/// neighbours (shortest round-trip form, up to 17 significant digits).
+std::string exactNumber(double x);
+/// `text` for messages: long texts are cut to 100 characters with their length.
+std::string shortText(const std::string& text);
 
 }  // namespace slidebeam

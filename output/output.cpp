@@ -1,6 +1,7 @@
 #include "output/output.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/system.h"
 #include "output/drawing.h"
@@ -63,28 +64,38 @@ void Output::staticIncrement(const State& s, bool final) {
 
 void Output::dynamicStart(const State& s, double tEnd) {
   vtkEvery_ = opt_.vtkEvery < 0 ? (tEnd - s.t) / 20.0 : opt_.vtkEvery;
-  nextRow_ = s.t + opt_.sensorEvery;
-  nextFrame_ = s.t + vtkEvery_;
+  t0_ = s.t;
+  rowCount_ = frameCount_ = 1;
   if (needEnergy_) energy_.start(sys_, s);
   if (!(haveRow_ && lastRowT_ == s.t)) writeRow(s);
   if (lastFrameT_ != s.t) writeFrame(s);
 }
 
+namespace {
+
+// Output times are t0 + k·every, k = 1, 2, ...: a row is due at t when t has reached the
+// k-th time (to 1e-9 relative). The count k jumps to the first time after t, computed
+// rather than stepped, so that any interval (1e-300 too) costs O(1) per step.
+bool due(double t, double t0, double every, long& k) {
+  if (every <= 0) return true;
+  const double eps = 1e-9 * std::max(1.0, std::abs(t));
+  if (t < t0 + static_cast<double>(k) * every - eps) return false;
+  const double next = std::floor((t + eps - t0) / every) + 1;
+  k = next < 9e18 ? std::max(k + 1, static_cast<long>(next)) : std::numeric_limits<long>::max();
+  return true;
+}
+
+}  // namespace
+
 void Output::step(const State& s) {
   if (needEnergy_) energy_.update(sys_, s);
-  const double eps = 1e-9 * std::max(1.0, std::abs(s.t));
-  if (opt_.sensorEvery <= 0 || s.t >= nextRow_ - eps) {
-    writeRow(s);
-    while (opt_.sensorEvery > 0 && nextRow_ <= s.t + eps) nextRow_ += opt_.sensorEvery;
-  }
-  if (vtkEvery_ <= 0 || s.t >= nextFrame_ - eps) {
-    writeFrame(s);
-    while (vtkEvery_ > 0 && nextFrame_ <= s.t + eps) nextFrame_ += vtkEvery_;
-  }
+  if (due(s.t, t0_, opt_.sensorEvery, rowCount_)) writeRow(s);
+  if (due(s.t, t0_, vtkEvery_, frameCount_)) writeFrame(s);
 }
 
 void Output::finish(const State& s) {
-  if (lastFrameT_ != s.t) writeFrame(s);
+  if (lastFrameT_ != s.t && s.z.allFinite()) writeFrame(s);
+  if (vtk_) vtk_->flush();
 }
 
 }  // namespace slidebeam

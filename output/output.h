@@ -58,7 +58,8 @@ class Output {
   std::unique_ptr<VtkSeriesWriter> vtk_;
   EnergyAccount energy_;
   bool needResidual_ = false, needEnergy_ = false;
-  double lastRowT_ = -1e300, lastFrameT_ = -1e300, nextRow_ = 0, nextFrame_ = 0, vtkEvery_ = 0;
+  double lastRowT_ = -1e300, lastFrameT_ = -1e300, t0_ = 0, vtkEvery_ = 0;
+  long rowCount_ = 1, frameCount_ = 1;  // the next output time is t0 + count·every
   bool haveRow_ = false;
 };
 

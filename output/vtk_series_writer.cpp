@@ -1,10 +1,15 @@
 #include "output/vtk_series_writer.h"
 
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "core/errors.h"
 
 namespace slidebeam {
 namespace {
@@ -27,11 +32,57 @@ void dataArray(std::string& xml, const char* type, const std::string& name, int 
   xml += buf;
 }
 
+// Attribute text for XML: the file names come from the scene's file name.
+std::string xmlEscaped(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      case '\'': r += "&apos;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+double wallNow() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+bool finiteDrawing(const Drawing& d) {
+  for (double v : d.x())
+    if (!std::isfinite(v)) return false;
+  for (double v : d.y())
+    if (!std::isfinite(v)) return false;
+  for (const auto& [name, a] : d.pointArrays())
+    for (double v : a.data)
+      if (!std::isfinite(v)) return false;
+  for (const auto& [name, a] : d.cellArrays())
+    for (double v : a.data)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+
 }  // namespace
 
-VtkSeriesWriter::VtkSeriesWriter(std::string dir, std::string stem) : dir_(std::move(dir)), stem_(std::move(stem)) {}
+VtkSeriesWriter::VtkSeriesWriter(std::string dir, std::string stem) : dir_(std::move(dir)), stem_(std::move(stem)) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() > stem_.size() + 5 && n.compare(0, stem_.size() + 1, stem_ + "_") == 0 &&
+        n.compare(n.size() - 4, 4, ".vtu") == 0)
+      std::filesystem::remove(e.path(), ec);
+  }
+}
+
+void VtkSeriesWriter::flush() {
+  if (indexed_ != files_.size()) writeIndex();
+}
 
 void VtkSeriesWriter::write(double t, const Drawing& d) {
+  if (!finiteDrawing(d))
+    throw NumericalError("the state to draw at t = " + std::to_string(t) + " is not finite; no VTK frame written", t);
   std::string xml, data;
   char buf[256];
   xml +=
@@ -75,10 +126,10 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write VTK frame '" + path + "'");
   times_.push_back(t);
   files_.push_back(file);
-  writeIndex();
+  if (wallNow() - lastIndex_ >= 0.2) writeIndex();
 }
 
-void VtkSeriesWriter::writeIndex() const {
+void VtkSeriesWriter::writeIndex() {
   const std::string path = pvdPath(), tmp = path + ".tmp";
   std::string s =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -86,7 +137,8 @@ void VtkSeriesWriter::writeIndex() const {
   char buf[64];
   for (std::size_t i = 0; i < files_.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%.12g", times_[i]);
-    s += "    <DataSet timestep=\"" + std::string(buf) + "\" group=\"\" part=\"0\" file=\"" + files_[i] + "\"/>\n";
+    s += "    <DataSet timestep=\"" + std::string(buf) + "\" group=\"\" part=\"0\" file=\"" + xmlEscaped(files_[i]) +
+         "\"/>\n";
   }
   s += "  </Collection>\n</VTKFile>\n";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
@@ -94,6 +146,8 @@ void VtkSeriesWriter::writeIndex() const {
   if (f && std::fclose(f) != 0) throw std::runtime_error("cannot write '" + tmp + "'");
   if (!ok) throw std::runtime_error("cannot write '" + tmp + "'");
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot replace '" + path + "'");
+  indexed_ = files_.size();
+  lastIndex_ = wallNow();
 }
 
 }  // namespace slidebeam

@@ -14,18 +14,26 @@ namespace slidebeam {
 
 class VtkSeriesWriter {
  public:
-  /// Frames go to `dir`/`stem`_NNNNN.vtu, the index to `dir`/`stem`.pvd.
+  /// Frames go to `dir`/`stem`_NNNNN.vtu, the index to `dir`/`stem`.pvd. Frames of an
+  /// earlier run with the same stem are removed (they would otherwise look like ours).
   VtkSeriesWriter(std::string dir, std::string stem);
-  /// Writes one frame at time t and updates the index. Throws std::runtime_error.
+  /// Writes one frame at time t. Throws NumericalError when the drawing holds a value
+  /// that is not finite (nothing is written then) and std::runtime_error on I/O errors.
+  /// The index is rewritten atomically, at most every 0.2 s of wall time (so a run of
+  /// many small frames does not rewrite it quadratically often) and by flush().
   void write(double t, const Drawing& d);
+  /// Rewrites the index if frames were added since it was last written.
+  void flush();
   std::string pvdPath() const { return dir_ + "/" + stem_ + ".pvd"; }
   int frames() const { return static_cast<int>(times_.size()); }
 
  private:
-  void writeIndex() const;
+  void writeIndex();
   std::string dir_, stem_;
   std::vector<double> times_;
   std::vector<std::string> files_;
+  std::size_t indexed_ = 0;  // frames listed in the .pvd on disk
+  double lastIndex_ = -1e300;
 };
 
 }  // namespace slidebeam

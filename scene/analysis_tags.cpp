@@ -40,7 +40,7 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   o.dt = t.positive("dt");
   const double tStart = b.model().endTime();
   const double tEnd = t.number("tEnd");
-  if (!(tEnd > tStart)) t.fail("tEnd", "must be after the start time " + std::to_string(tStart));
+  if (!(tEnd > tStart)) t.fail("tEnd", "must be after the start time " + exactNumber(tStart));
   if ((tEnd - tStart) / o.dt > 1e8) t.fail("dt", "more than 1e8 steps");
   o.maxHalvings = t.integer("maxHalvings", 0, 0);
   if (o.maxHalvings > 20) t.fail("maxHalvings", "at most 20 (a step of dt/1e6)");

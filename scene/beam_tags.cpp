@@ -49,6 +49,7 @@ void beamTag(const Tag& t, SceneBuilder& b) {
     const double sweep = t.number("sweep", 0.0);
     if (std::abs(sweep) >= 2 * M_PI) t.fail("sweep", "must be below 2π in magnitude");
     if (s == e) t.fail("end", "start and end coincide");
+    b.countElements(t, n);
     pts = BeamGE2D::mesh({s[0], s[1]}, {e[0], e[1]}, n, sweep);
   }
   b.model().add(std::make_unique<BeamGE2D>(name, sec, pts, b.dofs()));
@@ -76,12 +77,15 @@ void slidingBeamTag(const Tag& t, SceneBuilder& b) {
     doms.push_back(d);
   }
   if (doms.empty()) t.fail("", "a slidingBeam needs at least one <domain>");
+  double total = 0;
+  for (const auto& d : doms) total += d.elements;
+  b.countElements(t, total);
   if (t.has("length")) {  // optional check of the total reference length
     double sum = 0;
     for (const auto& d : doms) sum += d.length;
     const double L = t.positive("length");
     if (std::abs(sum - L) > 1e-9 * std::max(1.0, L))
-      t.fail("length", "the domain lengths add up to " + std::to_string(sum) + ", not " + std::to_string(L));
+      t.fail("length", "the domain lengths add up to " + exactNumber(sum) + ", not " + exactNumber(L));
   }
   std::optional<double> endX0;
   if (t.has("endX0")) endX0 = t.number("endX0");

@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -18,6 +20,17 @@ std::string SceneBuilder::newName(const Tag& t) {
     return n;
   }
   return t.tag() + "#" + std::to_string(++counter_);
+}
+
+void SceneBuilder::countElements(const Tag& t, double n) {
+  constexpr double kMaxModelElements = 1e7;
+  elements_ += n;
+  if (elements_ > kMaxModelElements) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the model would have %.4g elements (about %.3g GB in the solver); at most %.0e",
+                  elements_, elements_ * 1e3 / 1e9, kMaxModelElements);
+    t.fail("", buf);
+  }
 }
 
 std::string SceneBuilder::suggestion(const std::string& n) const {
@@ -45,10 +58,20 @@ std::vector<std::string> TagRegistry::tags() const {
 
 namespace {
 
+constexpr int kMaxAttributes = 200;
+
+// Sensor names name the sensors.csv columns <sensor>.<component>: no separators.
+void checkSensorName(const Tag& t) {
+  for (unsigned char c : t.id())
+    if (!(std::isalnum(c) || c == '_' || c == '-'))
+      t.fail("name", "a sensor name may contain letters, digits, '_' and '-' only (it names sensors.csv columns)");
+}
+
 void sensorTag(const Tag& t, SceneBuilder& b, const TagRegistry& reg) {
   for (const auto& [key, f] : reg.sensors())
     if (t.has(key)) {
       if (t.id().empty()) t.fail("name", "a sensor needs a name (it names the sensors.csv columns)");
+      checkSensorName(t);
       for (const auto& s : b.model().sensors())
         if (s->name() == t.id()) t.fail("name", "another sensor is already named '" + t.id() + "'");
       f(t, b);
@@ -146,6 +169,31 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
 
 Scene loadSceneText(const std::string& text, const std::string& fileName, const Overrides& overrides,
                     const TagRegistry& registry) {
+  // tinyxml2 checks each new attribute against the element's others, which is
+  // quadratic: count them first (outside quotes, per start tag) and refuse floods.
+  {
+    int line = 1, inTag = 0, attrs = 0, tagLine = 1;
+    char quote = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const char c = text[i];
+      if (c == '\n') ++line;
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '<') {
+        // Comments, declarations and processing instructions hold no attributes.
+        inTag = i + 1 < text.size() && text[i + 1] != '!' && text[i + 1] != '?';
+        attrs = 0;
+        tagLine = line;
+      } else if (c == '>') {
+        inTag = 0;
+      } else if (inTag && (c == '"' || c == '\'')) {
+        quote = c;
+      } else if (inTag && c == '=' && ++attrs > kMaxAttributes) {
+        throw InputError::atLocation(fileName + ":" + std::to_string(tagLine) + ": more than " +
+                                     std::to_string(kMaxAttributes) + " attributes on one element");
+      }
+    }
+  }
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     std::ostringstream os;
@@ -156,6 +204,16 @@ Scene loadSceneText(const std::string& text, const std::string& fileName, const 
 }
 
 Scene loadScene(const std::string& path, const Overrides& overrides, const TagRegistry& registry) {
+  // A scene is a regular file of sensible size: a directory, a device (/dev/zero) or a
+  // pipe would be read without end.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw InputError(path + ": cannot open the scene file (no such file)");
+  if (std::filesystem::is_directory(st)) throw InputError(path + ": is a directory, not a scene file");
+  if (!std::filesystem::is_regular_file(st)) throw InputError(path + ": is not a regular file");
+  constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
+  if (std::filesystem::file_size(path, ec) > kMaxSceneBytes)
+    throw InputError(path + ": the scene file is larger than 64 MiB");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path + ": cannot open the scene file");
   std::stringstream ss;

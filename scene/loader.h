@@ -33,11 +33,16 @@ class SceneBuilder {
   }
   /// An object name for a new object: `name` if given, else a generated one.
   std::string newName(const Tag& t);
+  /// Adds `n` beam elements to the model's count and fails at tag `t`, before anything is
+  /// allocated, when the whole model would exceed 10 million elements (about 1 kB each
+  /// in the solver: the message gives the estimate).
+  void countElements(const Tag& t, double n);
 
  private:
   std::string suggestion(const std::string& n) const;
   Scene& scene_;
   int counter_ = 0;
+  double elements_ = 0;
 };
 
 using TagFactory = std::function<void(const Tag&, SceneBuilder&)>;

@@ -6,6 +6,9 @@ namespace slidebeam {
 
 void registerOutputTags(TagRegistry& r) {
   r.add("output", [](const Tag& t, SceneBuilder& b) {
+    if (b.scene().outputTagLine > 0)
+      t.fail("", "a second <output> (the first is at line " + std::to_string(b.scene().outputTagLine) + ")");
+    b.scene().outputTagLine = t.line();
     OutputOptions& o = b.model().output();
     o.sensorEvery = t.number("sensorEvery", 0.0);
     if (o.sensorEvery < 0) t.fail("sensorEvery", "must not be negative");

@@ -12,6 +12,7 @@ struct Scene {
   std::string name;  ///< <scene name=...>
   std::string stem;  ///< file name without directory and extension
   ParameterSet params;
+  int outputTagLine = 0;  ///< line of <output>, 0 if none (there may be one)
   Model model;
 };
 

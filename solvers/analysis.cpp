@@ -45,13 +45,15 @@ class CounterRecord {
 bool StaticAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   StaticSolver solver(sys, opt_);
   CounterRecord<StaticSolver> record(solver, rc.counters);
-  solver.solve(s, [&](const State& x, double factor) {
-    const auto w = Clock::now();
-    out.staticIncrement(x, factor >= 1.0 - 1e-12);
-    record.outputSeconds += seconds(w);
-    if (rc.progress) rc.progress(factor, x.t);
-  });
-  return true;
+  return solver.solve(
+      s,
+      [&](const State& x, double factor) {
+        const auto w = Clock::now();
+        out.staticIncrement(x, factor >= 1.0 - 1e-12);
+        record.outputSeconds += seconds(w);
+        if (rc.progress) rc.progress(factor, x.t);
+      },
+      rc.stop);
 }
 
 bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {

@@ -38,7 +38,8 @@ const StaticStats& StaticSolver::stats() const {
   return stats_;
 }
 
-void StaticSolver::solve(State& s, const std::function<void(const State&, double)>& loadStep) {
+bool StaticSolver::solve(State& s, const std::function<void(const State&, double)>& loadStep,
+                         const std::atomic<bool>* stop) {
   sys_.applyDriven(s);
   // Statics is at rest; initial rates given by the scene are kept for a following
   // dynamic analysis (e.g. a model moving as a whole).
@@ -60,6 +61,7 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
       why = e.why();
       rec = e.record();
     } catch (const SingularMatrixError& e) {
+      s.z = saved;  // never leave a diverged iterate behind (it would be drawn)
       std::ostringstream os;
       os << "statics: singular stiffness matrix at load factor " << target;
       if (e.column() >= 0) os << "; unconstrained: " << sys_.dofs().label(e.column());
@@ -88,9 +90,14 @@ void StaticSolver::solve(State& s, const std::function<void(const State&, double
     done = target;
     ++stats_.loadSteps;
     if (loadStep) loadStep(s, done);
+    if (stop && stop->load() && done < 1.0 - 1e-12) {
+      s.zd = rates;
+      return false;
+    }
   }
   s.zd = rates;
   sys_.applyDriven(s);
+  return true;
 }
 
 }  // namespace slidebeam

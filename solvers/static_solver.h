@@ -2,6 +2,7 @@
 // increments (docs/theory.md §T-8.1). Domain boundaries that are unknowns are solved for
 // too: statics decides which material point sits at a guide opening.
 #pragma once
+#include <atomic>
 #include <functional>
 
 #include "core/system.h"
@@ -27,7 +28,10 @@ class StaticSolver {
   /// Solves at time s.t, starting from s, with zero rates and accelerations (driven
   /// coordinates at their values at s.t); afterwards the initial rates of s are restored. `loadStep` is called after
   /// each converged increment with its load factor. Throws NumericalError.
-  void solve(State& s, const std::function<void(const State&, double)>& loadStep = {});
+  /// With `stop`, returns false after the converged increment at which *stop became
+  /// true (s then holds that increment's state); true when the full load is reached.
+  bool solve(State& s, const std::function<void(const State&, double)>& loadStep = {},
+             const std::atomic<bool>* stop = nullptr);
   const StaticStats& stats() const;
 
  private:

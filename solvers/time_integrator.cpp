@@ -166,10 +166,12 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
   advance(s, h / 2, depth + 1);
 }
 
-void TimeIntegrator::step(State& s) {
-  const double t1 = s.t + opt_.dt;
+void TimeIntegrator::step(State& s) { step(s, opt_.dt); }
+
+void TimeIntegrator::step(State& s, double h) {
+  const double t1 = s.t + h;
   try {
-    advance(s, opt_.dt, 0);
+    advance(s, h, 0);
   } catch (const NumericalError& e) {  // e.g. a time function that is not finite at t1
     if (std::isnan(e.time())) throw NumericalError(e.what(), t1);
     throw;
@@ -188,6 +190,13 @@ bool TimeIntegrator::run(State& s, double tEnd, const std::function<void(const S
     s.t = t0 + k * opt_.dt;
     if (accepted) accepted(s);
     if (stop && stop->load()) return false;
+  }
+  // When tEnd is not reached in whole steps, a last, shorter step lands on it.
+  const double rest = tEnd - s.t;
+  if (rest > 1e-9 * opt_.dt) {
+    step(s, rest);
+    s.t = tEnd;
+    if (accepted) accepted(s);
   }
   return true;
 }

@@ -43,8 +43,11 @@ class TimeIntegrator {
   void initialize(State& s);
   /// Advances s by one nominal step (with halvings if allowed). Throws NumericalError.
   void step(State& s);
-  /// Calls step() until t_end (within 1e-9 dt), calling `accepted` after each step;
-  /// returns early, with false, when *stop becomes true.
+  /// The same with step h (the last step of a run that is not a whole number of dt).
+  void step(State& s, double h);
+  /// Calls step() until tEnd, calling `accepted` after each step; when tEnd − t0 is not
+  /// a whole number of steps (to 1e-9 dt), the last step is shortened to land on tEnd.
+  /// Returns early, with false, when *stop becomes true.
   bool run(State& s, double tEnd, const std::function<void(const State&)>& accepted,
            const std::atomic<bool>* stop = nullptr);
   const IntegratorStats& stats() const;

@@ -16,34 +16,16 @@
 #include "elements/beam_ge2d.h"
 #include "output/vtk_reader.h"
 #include "solvers/time_integrator.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"
 
 namespace slidebeam {
 namespace {
 
-struct CliResult {
-  int code;
-  std::string err, runJson;
-};
-
-CliResult runCli(const std::string& scene, const std::string& args = "") {
-  const std::string dir = test::tempDir("sb-rob");
-  const std::string cmd = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam run " + scene + " --quiet --out " + dir +
-                          " " + args + " 2> " + dir + "/err.txt";
-  const int s = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    return std::string((std::istreambuf_iterator<char>(f)), {});
-  };
-  return {WEXITSTATUS(s), slurp(dir + "/err.txt"), slurp(dir + "/run.json")};
-}
-
-std::string writeScene(const std::string& xml) {
-  const std::string p = test::tempDir("sb-scene") + "/scene.xml";
-  std::ofstream(p) << xml;
-  return p;
-}
+using test::CliResult;
+using test::runCli;
+using test::writeScene;
 
 const std::string kCantilever =
     R"(<beam name="b" start="0 0" end="1 0" elements="8" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>)";
