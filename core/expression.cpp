@@ -118,6 +118,10 @@ Expression::Expression(const std::string& text, const ParameterSet& params, cons
       for (const auto& v : variables) names.push_back(v);
       std::string tok = e.GetToken();
       msg = "unknown name '" + tok + "'";
+      // muparser reads a number too large for a double as a name: say what it is.
+      char* end = nullptr;
+      const double v = std::strtod(tok.c_str(), &end);
+      if (!tok.empty() && *end == '\0' && !std::isfinite(v)) msg = "'" + tok + "' is too large for a number";
       std::string near = nearestName(tok, names);
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
     }
