@@ -8,6 +8,12 @@
 
 namespace slidebeam {
 
+/// One CSV field as RFC 4180 writes it: quoted when it holds a comma, a quote or a line
+/// break (line breaks become blanks, so that every row is one line).
+std::string csvField(const std::string& s);
+/// The fields of one CSV line (RFC 4180 quoting).
+std::vector<std::string> splitCsvLine(const std::string& line);
+
 class CsvWriter {
  public:
   /// Opens (truncates) `path`; throws InputError when it cannot be written.

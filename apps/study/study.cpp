@@ -19,6 +19,7 @@
 
 #include "apps/study/study_run.h"
 #include "core/errors.h"
+#include "output/csv_writer.h"
 #include "scene/standard_tags.h"
 
 namespace fs = std::filesystem;
@@ -33,47 +34,6 @@ std::string number(double x) {
   char b[40];
   std::snprintf(b, sizeof b, "%.12g", x);
   return b;
-}
-
-// RFC 4180: quote a field that holds a comma, a quote or a line break.
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string r = "\"";
-  for (char c : s) {
-    if (c == '"')
-      r += "\"\"";
-    else if (c == '\n' || c == '\r')
-      r += ' ';
-    else
-      r += c;
-  }
-  return r + "\"";
-}
-
-std::vector<std::string> csvSplit(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
-        cur += '"', ++i;
-      else if (c == '"')
-        quoted = false;
-      else
-        cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
 }
 
 std::string jsonString(const std::string& s) {
@@ -240,7 +200,7 @@ void PreparedStudy::loadPrevious() {
     throw InputError("--resume: study.csv has the columns '" + header + "', this study '" + expected.str() + "'");
   const std::size_t statusCol = 1 + plan_.names.size();
   while (std::getline(f, line)) {
-    const auto fields = csvSplit(line);
+    const auto fields = splitCsvLine(line);
     if (fields.size() <= statusCol) continue;
     const long i = std::strtol(fields[0].c_str(), nullptr, 10);
     if (i < 0 || i >= runs()) continue;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "apps/run.h"
+#include "output/csv_writer.h"
 #include "scene/standard_tags.h"
 
 namespace slidebeam::test {
@@ -25,32 +26,6 @@ std::vector<double> Csv::col(const std::string& name) const {
 }
 
 namespace {
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
-        cur += '"', ++i;
-      else if (c == '"')
-        quoted = false;
-      else
-        cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
 
 double cellValue(const std::string& cell) {
   if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
