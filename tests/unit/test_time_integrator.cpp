@@ -76,21 +76,24 @@ TEST_F(OscillatorTest, BothSchemesAreSecondOrderAccurate) {
   }
 }
 
-// The spectral radius of one step's amplification matrix A (3×3 on a linear oscillator:
-// x, v and the pseudo-acceleration): x_n obeys the recurrence of A's characteristic
-// polynomial, x_{n+3} = c2 x_{n+2} + c1 x_{n+1} + c0 x_n, whose coefficients a least-squares
-// fit over the history recovers; the radius is the largest root's modulus.
-double spectralRadius(const std::vector<double>& x) {
-  const int rows = static_cast<int>(x.size()) - 3;
-  Eigen::MatrixXd M(rows, 3);
+// The spectral radius of one step's amplification matrix A on a linear oscillator: x_n
+// obeys the recurrence of A's characteristic polynomial, x_{n+m} = Σ c_j x_{n+j}, whose
+// coefficients a least-squares fit over the history recovers; the radius is the largest
+// root's modulus. m = 3 for generalized-α (x, v and the pseudo-acceleration); m = 2 for
+// the trapezoidal rule, whose acceleration carries no memory (α_m = α_f = 0), so that a
+// third coefficient would be undetermined.
+double spectralRadius(const std::vector<double>& x, int m) {
+  const int rows = static_cast<int>(x.size()) - m;
+  Eigen::MatrixXd M(rows, m);
   Eigen::VectorXd y(rows);
   for (int n = 0; n < rows; ++n) {
-    M.row(n) << x[n + 2], x[n + 1], x[n];
-    y[n] = x[n + 3];
+    for (int j = 0; j < m; ++j) M(n, j) = x[n + m - 1 - j];
+    y[n] = x[n + m];
   }
-  const Eigen::Vector3d c = M.colPivHouseholderQr().solve(y);
-  Eigen::Matrix3d companion;
-  companion << c[0], c[1], c[2], 1, 0, 0, 0, 1, 0;
+  const Eigen::VectorXd c = M.colPivHouseholderQr().solve(y);
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(m, m);
+  companion.row(0) = c.transpose();
+  for (int j = 1; j < m; ++j) companion(j, j - 1) = 1;
   return companion.eigenvalues().cwiseAbs().maxCoeff();
 }
 
@@ -103,11 +106,18 @@ TEST_F(OscillatorTest, GeneralizedAlphaDampsTheHighFrequencyLimitByRhoInf) {
     run(options(IntegratorOptions::Scheme::GeneralizedAlpha, 1.0, rho), 12, nullptr, &x);
     // At the limit −ρ∞ is a triple root (Arnold & Brüls 2007; Chung & Hulbert's α_m, α_f),
     // which the fit resolves to about ε^(1/3).
-    EXPECT_NEAR(spectralRadius(x), rho, 1e-4) << "rhoInf " << rho;
+    EXPECT_NEAR(spectralRadius(x, 3), rho, 1e-4) << "rhoInf " << rho;
   }
+}
+
+TEST_F(OscillatorTest, TrapezoidalRuleDoesNotDamp) {
+  // Its amplification factors are e^{±iθ}, θ = 2 atan(ωh/2), of modulus 1 at every ωh.
+  // At ωh = 10 the two roots are well apart (at ωh → ∞ they merge at −1 and the fit
+  // loses half the digits).
+  build(10.0);
   std::vector<double> x;
   run(options(IntegratorOptions::Scheme::Trapezoidal, 1.0), 12, nullptr, &x);
-  EXPECT_NEAR(spectralRadius(x), 1.0, 1e-6) << "the trapezoidal rule does not damp";
+  EXPECT_NEAR(spectralRadius(x, 2), 1.0, 1e-9);
 }
 
 TEST_F(OscillatorTest, TrapezoidalRuleConservesEnergyOnALinearSystem) {
