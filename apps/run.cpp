@@ -14,6 +14,7 @@
 #include <sstream>
 #include <vector>
 
+#include "apps/json_text.h"
 #include "apps/progress.h"
 #include "core/errors.h"
 #include "scene/standard_tags.h"
@@ -22,21 +23,6 @@ namespace fs = std::filesystem;
 
 namespace slidebeam {
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string r = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      r += '\\', r += c;
-    else if (c == '\n')
-      r += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      r += ' ';
-    else
-      r += c;
-  }
-  return r + "\"";
-}
 
 // run.json: the status of the run next to its outputs (completed, failed, interrupted,
 // or running while it goes on), with the reason, the last time reached and the counts.

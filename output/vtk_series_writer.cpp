@@ -50,17 +50,15 @@ std::string xmlEscaped(const std::string& s) {
 
 double wallNow() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-bool finiteDrawing(const Drawing& d) {
-  for (double v : d.x())
-    if (!std::isfinite(v)) return false;
-  for (double v : d.y())
-    if (!std::isfinite(v)) return false;
-  for (const auto& [name, a] : d.pointArrays())
-    for (double v : a.data)
-      if (!std::isfinite(v)) return false;
-  for (const auto& [name, a] : d.cellArrays())
-    for (double v : a.data)
-      if (!std::isfinite(v)) return false;
+bool allFinite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+bool allFinite(const std::map<std::string, Drawing::Array>& arrays) {
+  for (const auto& [name, a] : arrays)
+    if (!allFinite(a.data)) return false;
   return true;
 }
 
@@ -81,7 +79,9 @@ void VtkSeriesWriter::flush() {
 }
 
 void VtkSeriesWriter::write(double t, const Drawing& d) {
-  if (!finiteDrawing(d))
+  // The padded arrays are built once per frame, for the check and for the writing.
+  const auto pointData = d.pointArrays(), cellData = d.cellArrays();
+  if (!allFinite(d.x()) || !allFinite(d.y()) || !allFinite(pointData) || !allFinite(cellData))
     throw NumericalError("the state to draw at t = " + std::to_string(t) + " is not finite; no VTK frame written", t);
   std::string xml, data;
   char buf[256];
@@ -96,8 +96,8 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
     for (const auto& [name, a] : m) dataArray(xml, "Float64", name, a.components, appendBlock(data, a.data));
     xml += std::string("      </") + section + ">\n";
   };
-  arrays("PointData", d.pointArrays());
-  arrays("CellData", d.cellArrays());
+  arrays("PointData", pointData);
+  arrays("CellData", cellData);
   std::vector<double> pts(3 * static_cast<std::size_t>(d.numPoints()));
   for (int i = 0; i < d.numPoints(); ++i) {
     pts[3 * i] = d.x()[i];

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/json_text.h"
 #include "apps/study/study_run.h"
 #include "core/errors.h"
 #include "output/csv_writer.h"
@@ -34,19 +35,6 @@ std::string number(double x) {
   char b[40];
   std::snprintf(b, sizeof b, "%.12g", x);
   return b;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string r = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      r += '\\', r += c;
-    else if (static_cast<unsigned char>(c) < 0x20)
-      r += ' ';
-    else
-      r += c;
-  }
-  return r + "\"";
 }
 
 // The value of "key" in a run.json written by slidebeam run (flat, one key per line).
