@@ -63,6 +63,14 @@ DynamicAnalysis& Model::addDynamic(IntegratorOptions o, double tEnd) {
   return ref;
 }
 
+EigenAnalysis& Model::addEigen(EigenAnalysisOptions o) {
+  o.consistent = analyses_.empty() || analyses_.back()->name() != "dynamic";
+  auto a = std::make_unique<EigenAnalysis>(o);
+  EigenAnalysis& ref = *a;
+  analyses_.push_back(std::move(a));
+  return ref;
+}
+
 Analysis& Model::addAnalysis(std::unique_ptr<Analysis> a) {
   require(a != nullptr, "Model::addAnalysis: null analysis");
   analyses_.push_back(std::move(a));

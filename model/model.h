@@ -26,6 +26,7 @@
 #include "output/sensor.h"
 #include "output/sensor_table.h"
 #include "solvers/analysis.h"
+#include "solvers/eigen_analysis.h"
 
 namespace slidebeam {
 
@@ -117,6 +118,10 @@ class Model {
   StaticAnalysis& addStatic(StaticOptions o = {});
   /// Time integration to tEnd [s] > the end of the previous analysis (InputError).
   DynamicAnalysis& addDynamic(IntegratorOptions o, double tEnd);
+  /// Modes about the state the previous analysis leaves (or the initial state when none
+  /// precedes). Accelerations and multipliers are made consistent first unless a dynamic
+  /// run precedes (EigenAnalysisOptions::consistent).
+  EigenAnalysis& addEigen(EigenAnalysisOptions o = {});
   Analysis& addAnalysis(std::unique_ptr<Analysis> a);
   const std::vector<std::unique_ptr<Analysis>>& analyses() const { return analyses_; }
   /// Time at which the next analysis would start [s].

@@ -9,11 +9,11 @@
 
 namespace slidebeam {
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, const std::string& first)
     : path_(path), ncol_(columns.size()) {
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
-  std::fputs("t", f_);
+  std::fputs(csvField(first).c_str(), f_);
   for (const auto& c : columns) std::fprintf(f_, ",%s", c.c_str());
   std::fputc('\n', f_);
   std::fflush(f_);

@@ -16,12 +16,13 @@ std::vector<std::string> splitCsvLine(const std::string& line);
 
 class CsvWriter {
  public:
-  /// Opens (truncates) `path`; throws InputError when it cannot be written.
-  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  /// Opens (truncates) `path` and writes the header `first`,columns...; throws
+  /// InputError when it cannot be written.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns, const std::string& first = "t");
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  /// Writes t and the values (one per column). Throws std::runtime_error on I/O failure.
+  /// Writes t (the first column's value) and the values (one per column). Throws std::runtime_error on I/O failure.
   void row(double t, const std::vector<double>& values);
   const std::string& path() const { return path_; }
   long rows() const { return rows_; }

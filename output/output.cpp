@@ -66,6 +66,10 @@ void Output::dynamicStart(const State& s, double tEnd) {
   vtkEvery_ = opt_.vtkEvery < 0 ? (tEnd - s.t) / 20.0 : opt_.vtkEvery;
   t0_ = s.t;
   rowCount_ = frameCount_ = 1;
+  referenceState(s);
+}
+
+void Output::referenceState(const State& s) {
   if (needEnergy_) energy_.start(sys_, s);
   if (!(haveRow_ && lastRowT_ == s.t)) writeRow(s);
   if (lastFrameT_ != s.t) writeFrame(s);

@@ -33,11 +33,16 @@ class Output {
   void staticIncrement(const State& s, bool final);
   /// The start of a dynamic run over [s.t, tEnd]; writes s unless it was just written.
   void dynamicStart(const State& s, double tEnd);
+  /// A state the run reports as it is (the start of a dynamic run, the state an eigen
+  /// analysis linearizes about): a row and a frame unless this time was just written.
+  void referenceState(const State& s);
   /// An accepted time step.
   void step(const State& s);
   /// Writes a last VTK frame if the last state was not written (interrupted runs too).
   void finish(const State& s);
 
+  const OutputOptions& options() const { return opt_; }
+  const std::vector<std::unique_ptr<Sensor>>& sensors() const { return sensors_; }
   std::string csvPath() const { return csv_ ? csv_->path() : std::string(); }
   std::string pvdPath() const { return vtk_ ? vtk_->pvdPath() : std::string(); }
   long rows() const { return rows_; }

@@ -52,11 +52,40 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   t.noChildren();
 }
 
+void eigenTag(const Tag& t, SceneBuilder& b) {
+  EigenAnalysisOptions o;
+  o.eigen.modes = t.integer("modes", 10, 1);
+  if (o.eigen.modes > 10000) t.fail("modes", "at most 10000");
+  o.eigen.shift = t.number("shift", 0.0);
+  if (t.has("frequency")) {
+    o.eigen.frequency = t.number("frequency");
+    if (!(o.eigen.frequency >= 0)) t.fail("frequency", "must be >= 0 [Hz]");
+    if (t.has("shift")) t.fail("frequency", "give either shift or frequency");
+  }
+  const std::string method = t.choice("method", {"auto", "quadratic", "dense"}, "auto");
+  o.eigen.method = method == "auto"        ? EigenOptions::Method::Auto
+                   : method == "quadratic" ? EigenOptions::Method::Quadratic
+                                           : EigenOptions::Method::Dense;
+  o.eigen.tol = t.positive("tol", o.eigen.tol);
+  if (o.eigen.tol >= 1e-2) t.fail("tol", "must be below 1e-2");
+  o.eigen.maxRestarts = t.integer("maxRestarts", o.eigen.maxRestarts, 1);
+  o.eigen.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  o.about = t.choice("about", {"state", "rest"}, "state") == "rest" ? EigenAnalysisOptions::About::Rest
+                                                                     : EigenAnalysisOptions::About::State;
+  o.amplitude = t.number("amplitude", 0.0);
+  if (o.amplitude < 0) t.fail("amplitude", "must be >= 0 [m] (0: 5 % of the model's extent)");
+  o.framesPerPeriod = t.integer("frames", o.framesPerPeriod, 0);
+  if (o.framesPerPeriod > 1000) t.fail("frames", "at most 1000");
+  b.model().addEigen(o);
+  t.noChildren();
+}
+
 }  // namespace
 
 void registerAnalysisTags(TagRegistry& r) {
   r.add("static", staticTag);
   r.add("dynamic", dynamicTag);
+  r.add("eigen", eigenTag);
 }
 
 }  // namespace slidebeam

@@ -11,6 +11,7 @@ PKGS=(
   python3-matplotlib python3-numpy
   clang-format
   libopenmpi-dev openmpi-bin
+  libspectra-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
