@@ -1,5 +1,6 @@
 #include "solvers/eigen_solver.h"
 
+#include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Spectra/GenEigsSolver.h>
 
@@ -133,32 +134,59 @@ void arnoldi(Op& op, int nev, const EigenOptions& o, EigenResult& res, Eigen::Ve
   vectors = eigs.eigenvectors();
 }
 
-// Dense first-order form (small models): QZ of (A, B); infinite eigenvalues (the
-// constraint rows) have β = 0 and are dropped.
-std::vector<Candidate> denseModes(const Linearization& lin) {
-  const int n = lin.size(), nf = lin.nFree, N = n + nf;
-  if (N > 4000) throw InputError("eigen: method=\"dense\" is for models of at most 4000 unknowns (this one has " +
-                                 std::to_string(N) + " in first-order form)");
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(N, N), B = Eigen::MatrixXd::Zero(N, N);
-  auto scatter = [&](const CscMatrix& S, double sign, Eigen::MatrixXd& T, int row0, int col0, int ncol) {
-    for (int j = 0; j < ncol; ++j)
-      for (int p = S.colPtr[j]; p < S.colPtr[j + 1]; ++p) T(row0 + S.rowIdx[p], col0 + j) += sign * S.values[p];
-  };
-  for (int i = 0; i < nf; ++i) {
-    A(i, n + i) = 1;
-    B(i, i) = 1;
+Eigen::MatrixXd toDense(const CscMatrix& A) {
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(A.n, A.n);
+  for (int j = 0; j < A.n; ++j)
+    for (int p = A.colPtr[j]; p < A.colPtr[j + 1]; ++p) D(A.rowIdx[p], j) = A.values[p];
+  return D;
+}
+
+// The dense check path (theory §T-12.3): the constraints eliminated instead of kept,
+// q = N y with N an orthonormal basis of the null space of C_Q, and the standard
+// eigenproblem of the reduced pencil inverted about the shift, λ = σ + 1/μ (T-65), by
+// dense balanced QR. Multipliers of each mode follow from the coordinate rows by least
+// squares.
+std::vector<Candidate> denseModes(const Linearization& lin, double sigma) {
+  const int n = lin.size(), nf = lin.nFree, nm = lin.nMult;
+  if (nf > 2000)
+    throw InputError("eigen: method=\"dense\" is for models of at most 2000 free coordinates (this one has " +
+                     std::to_string(nf) + ")");
+  const Eigen::MatrixXd K = toDense(lin.K), D = toDense(lin.D), M = toDense(lin.M);
+  const Eigen::MatrixXd C = K.block(nf, 0, nm, nf);
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(nf, nf);
+  if (nm > 0) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C.transpose());
+    const Eigen::MatrixXd Q = qr.householderQ();
+    N = Q.rightCols(nf - qr.rank());
   }
-  scatter(lin.K, -1, A, nf, 0, n);
-  scatter(lin.D, -1, A, nf, n, nf);
-  scatter(lin.M, 1, B, nf, n, nf);
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz(A, B, true);
-  if (qz.info() != Eigen::Success) throw NumericalError("eigen: the dense QZ iteration failed");
+  const int r = static_cast<int>(N.cols());
+  const Eigen::MatrixXd Mr = N.transpose() * M.topLeftCorner(nf, nf) * N;
+  const Eigen::MatrixXd Kr = N.transpose() * K.topLeftCorner(nf, nf) * N;
+  const Eigen::MatrixXd Dr = N.transpose() * D.topLeftCorner(nf, nf) * N;
+  Eigen::FullPivLU<Eigen::MatrixXd> P(Kr + sigma * Dr + sigma * sigma * Mr);
+  if (!P.isInvertible())
+    throw NumericalError("eigen: the reduced matrix is singular at the shift σ = " + std::to_string(sigma) +
+                         " (an eigenvalue sits on it); move the shift");
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * r, 2 * r);
+  A.topRightCorner(r, r).setIdentity();
+  A.bottomLeftCorner(r, r) = -P.solve(Mr);
+  A.bottomRightCorner(r, r) = -P.solve(Dr + 2 * sigma * Mr);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
+  if (es.info() != Eigen::Success) throw NumericalError("eigen: the dense QR iteration failed");
   std::vector<Candidate> c;
-  const Eigen::MatrixXcd V = qz.eigenvectors();
-  for (int k = 0; k < N; ++k) {
-    const Complex lam = qz.alphas()[k] / qz.betas()[k];
-    if (std::isfinite(lam.real()) && std::isfinite(lam.imag()) && std::abs(lam) < 1e12)
-      c.push_back({lam, V.col(k).head(n)});
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> ct;
+  if (nm > 0) ct.compute(C.transpose());
+  for (int k = 0; k < 2 * r; ++k) {
+    if (std::abs(es.eigenvalues()[k]) == 0) continue;  // μ = 0: no mass in that direction
+    const Complex lam = sigma + 1.0 / es.eigenvalues()[k];
+    Eigen::VectorXcd x = Eigen::VectorXcd::Zero(n);
+    x.head(nf) = N * es.eigenvectors().col(k).head(r);
+    if (nm > 0) {
+      const Eigen::VectorXcd f = (lam * lam * M.topLeftCorner(nf, nf) + lam * D.topLeftCorner(nf, nf) +
+                                  K.topLeftCorner(nf, nf)) * x.head(nf);
+      x.tail(nm) = -(ct.solve(f.real()) + Complex(0, 1) * ct.solve(f.imag()));
+    }
+    c.push_back({lam, x});
   }
   return c;
 }
@@ -193,7 +221,7 @@ EigenResult solveModes(const Linearization& lin, const EigenOptions& o) {
   const bool small = n + lin.nFree < 2 * o.modes + 8;  // too small for a Krylov space
   if (o.method == EigenOptions::Method::Dense || small) {
     res.method = "dense";
-    cand = denseModes(lin);
+    cand = denseModes(lin, o.shift);
   } else if (undamped && o.method == EigenOptions::Method::Auto) {
     res.method = "undamped";
     const double s = o.frequency >= 0 ? std::pow(2 * M_PI * o.frequency, 2) : -o.shift * o.shift;

@@ -1,7 +1,7 @@
 // Eigenvalues and mode shapes of the linearized equations M q̈ + D q̇ + K q = 0 with
 // their constraints (docs/theory.md §T-12.3): shift-invert Krylov iteration (Spectra's
-// implicitly restarted Arnoldi) on the project's sparse factorization, or a dense QZ
-// path for checking.
+// implicitly restarted Arnoldi) on the project's sparse factorization, or a dense path
+// for checking that eliminates the constraints instead (a second formulation).
 #pragma once
 #include <Eigen/Core>
 #include <complex>
@@ -22,8 +22,8 @@ struct EigenOptions {
   /// shift ν = ω² of the real problem K x = ω² M x). < 0: not used.
   double frequency = -1;
   /// auto: the real problem in ν = −λ² when D = 0 (half the size), the first-order form
-  /// otherwise; quadratic: always the first-order form; dense: QZ on the dense
-  /// first-order form (small models, for checking).
+  /// otherwise; quadratic: always the first-order form; dense: constraints eliminated by
+  /// a null-space basis, dense QR of the reduced first-order form (small models, checks).
   enum class Method { Auto, Quadratic, Dense } method = Method::Auto;
   double tol = 1e-10;        ///< Ritz value tolerance (Spectra's relative criterion)
   int maxRestarts = 1000;    ///< Arnoldi restarts before giving up
