@@ -107,4 +107,17 @@ Csv runLoaded(Scene& scene, std::string* outDir) {
   return readCsv(o.outDir + "/sensors.csv");
 }
 
+EigenResult modesOf(Scene& scene) {
+  const RunResult r = scene.model.run();
+  if (!r.ok()) throw std::runtime_error(scene.file + ": run failed: " + r.reason);
+  for (auto it = scene.model.analyses().rbegin(); it != scene.model.analyses().rend(); ++it)
+    if (const auto* e = dynamic_cast<const EigenAnalysis*>(it->get())) return e->result();
+  throw std::runtime_error(scene.file + ": no <eigen> analysis");
+}
+
+EigenResult modesOf(const std::string& model, const Overrides& overrides) {
+  Scene sc = loadModel(model, overrides);
+  return modesOf(sc);
+}
+
 }  // namespace slidebeam::test

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "scene/loader.h"
+#include "solvers/eigen_analysis.h"
 
 namespace slidebeam::test {
 
@@ -32,6 +33,10 @@ Csv runModel(const std::string& model, const Overrides& overrides = {}, std::str
 Scene loadModel(const std::string& model, const Overrides& overrides = {});
 /// Runs a loaded scene into a fresh temporary directory.
 Csv runLoaded(Scene& scene, std::string* outDir = nullptr);
+/// Runs a loaded scene in memory (no files) and returns the modes of its last <eigen>;
+/// throws std::runtime_error when the run fails or has no eigen analysis.
+EigenResult modesOf(Scene& scene);
+EigenResult modesOf(const std::string& model, const Overrides& overrides = {});
 /// max_i |a_i − b_i| over the common length.
 double maxDiff(const std::vector<double>& a, const std::vector<double>& b);
 /// A fresh temporary directory.
