@@ -14,7 +14,7 @@
   <parameter name="L" value="1"/>
   <parameter name="EI" value="1"/>
   <parameter name="rhoA" value="1"/>
-  <parameter name="EA" value="1e6"/>
+  <parameter name="EA" value="1e7"/>
   <parameter name="n" value="64"/>
   <parameter name="modes" value="6"/>
   <parameter name="eps0" value="P/EA"/>
