@@ -273,7 +273,9 @@ RunRecord PreparedStudy::collect(long i, int status, double wallSeconds) const {
   } else if (opt_.keep == "sensors") {
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string n = e.path().filename().string();
-      if (n != "sensors.csv" && n != "run.json") fs::remove_all(e.path(), ec);
+      // The tables (sensors.csv, and modes.csv of an eigen analysis) and run.json stay.
+      const bool table = n.size() > 4 && n.compare(n.size() - 4, 4, ".csv") == 0;
+      if (!table && n != "run.json") fs::remove_all(e.path(), ec);
     }
   }
   return r;
