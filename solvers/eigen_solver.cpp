@@ -40,6 +40,7 @@ class ShiftedFactor {
  public:
   ShiftedFactor(const Linearization& lin, double a, double b, LinearSolverKind kind, const std::string& what)
       : solver_(makeLinearSolver(kind)) {
+    const auto t0 = std::chrono::steady_clock::now();
     combine(lin, a, b, P_);
     try {
       solver_->analyze(P_);
@@ -49,12 +50,15 @@ class ShiftedFactor {
                                " (an eigenvalue sits on it: a rigid-body mode or an unconstrained coordinate); "
                                "move the shift, for example shift=\"-0.1\"");
     }
+    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   void solve(double* b) { solver_->solve(b); }
+  double seconds() const { return seconds_; }
 
  private:
   CscMatrix P_;
   std::unique_ptr<LinearSolver> solver_;
+  double seconds_ = 0;
 };
 
 // θ-operator of the first-order form A y = λ B y, y = [x (unknowns); v (free rates)],
@@ -67,6 +71,7 @@ class QuadraticOperator {
       : lin_(lin), sigma_(sigma), P_(lin, sigma, sigma * sigma, kind, "shift σ = " + std::to_string(sigma)),
         rhs_(lin.size()) {}
   Eigen::Index rows() const { return lin_.size() + lin_.nFree; }
+  double factorSeconds() const { return P_.seconds(); }
   Eigen::Index cols() const { return rows(); }
   void perform_op(const double* in, double* out) const {
     const int n = lin_.size(), nf = lin_.nFree;
@@ -97,6 +102,7 @@ class UndampedOperator {
   UndampedOperator(const Linearization& lin, double s, LinearSolverKind kind)
       : lin_(lin), P_(lin, 0.0, -s, kind, "shift ν = " + std::to_string(s)) {}
   Eigen::Index rows() const { return lin_.size(); }
+  double factorSeconds() const { return P_.seconds(); }
   Eigen::Index cols() const { return rows(); }
   void perform_op(const double* in, double* out) const {
     std::fill(out, out + lin_.size(), 0.0);
@@ -119,6 +125,7 @@ void arnoldi(Op& op, int nev, const EigenOptions& o, EigenResult& res, Eigen::Ve
              Eigen::MatrixXcd& vectors) {
   const int n = static_cast<int>(op.rows());
   const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
+  res.factorSeconds = op.factorSeconds();
   Spectra::GenEigsSolver<Op> eigs(op, nev, ncv);
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestMagn, o.maxRestarts, o.tol, Spectra::SortRule::LargestMagn);
@@ -131,7 +138,9 @@ void arnoldi(Op& op, int nev, const EigenOptions& o, EigenResult& res, Eigen::Ve
     throw NumericalError(os.str());
   }
   theta = eigs.eigenvalues();
+  const auto t0 = std::chrono::steady_clock::now();
   vectors = eigs.eigenvectors();
+  res.vectorSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 Eigen::MatrixXd toDense(const CscMatrix& A) {

@@ -45,6 +45,8 @@ struct EigenResult {
   bool symmetric = false;        ///< K and M symmetric at the state
   int restarts = 0, operations = 0;  ///< Arnoldi restarts, operator applications
   double seconds = 0;            ///< wall time of factorization and iteration [s]
+  double factorSeconds = 0;      ///< of which the shifted matrix' factorization [s]
+  double vectorSeconds = 0;      ///< of which the Ritz vectors [s]
 };
 
 /// Solves for the modes of `lin`. Throws InputError for an option the problem does not
