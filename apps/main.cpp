@@ -61,7 +61,8 @@ int cli(int argc, char** argv) {
   study->add_option("--reduce", so.reduce, "NAME=EXPRESSION over sensor columns, e.g. peak=max(abs(mid.u2))");
   study->add_option("--out", so.outDir, "study directory (study.csv, study.json, runs/)")->required();
   study->add_option("-j,--jobs", so.jobs, "local processes (default: all cores)");
-  study->add_option("--keep", so.keep, "what to keep of each run: none, sensors (default: the CSV tables and run.json) or all");
+  study->add_option("--keep", so.keep,
+                    "what to keep of each run: none, sensors (default: the CSV tables and run.json) or all");
   study->add_flag("--resume", so.resume, "skip the runs already in study.csv");
   study->add_option("--samples", so.samples, "number of random draws (with NAME=random(lo,hi))");
   study->add_option("--seed", so.seed, "seed of the random draws");

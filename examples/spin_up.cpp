@@ -20,7 +20,6 @@ Model spinUp(const SpinUpParameters& p) {
   disc.kind = RigidBody2D::Shape::Kind::Circle;
   disc.r = 0.3;
   auto& hub = m.add<RigidBody2D>("hub", 100.0, 10.0, std::array<double, 3>{0.0, 0.0, 0.0}, disc);
-  const double w = p.w, T = p.T;
   // The hub's rotation, written as in the scene (an expression of t with its rate and
   // acceleration); a C++ callable works as well (timeFunction([](double t) {...})).
   ParameterSet par;

@@ -71,7 +71,7 @@ void eigenTag(const Tag& t, SceneBuilder& b) {
   o.eigen.maxRestarts = t.integer("maxRestarts", o.eigen.maxRestarts, 1);
   o.eigen.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
   o.about = t.choice("about", {"state", "rest"}, "state") == "rest" ? EigenAnalysisOptions::About::Rest
-                                                                     : EigenAnalysisOptions::About::State;
+                                                                    : EigenAnalysisOptions::About::State;
   o.amplitude = t.number("amplitude", 0.0);
   if (o.amplitude < 0) t.fail("amplitude", "must be >= 0 [m] (0: 5 % of the model's extent)");
   o.framesPerPeriod = t.integer("frames", o.framesPerPeriod, 0);

@@ -38,8 +38,8 @@ double extent(const Drawing& d) {
 // One period of the mode as frames, scaled so that the largest drawn point moves by
 // `amplitude` [m] (theory §T-12.4). An oscillating mode is drawn at the phases of
 // e^{iωt}; a real mode (divergence, a rigid-body drift) grows from 0 to its amplitude.
-void writeModeSeries(const System& sys, const State& s0, const EigenMode& m, int k, const Output& out,
-                     double amplitude, int frames) {
+void writeModeSeries(const System& sys, const State& s0, const EigenMode& m, int k, const Output& out, double amplitude,
+                     int frames) {
   Drawing ref;
   drawSystem(sys, s0.eval(), ref);
   const double eps = 1e-6 * extent(ref);
@@ -72,8 +72,8 @@ void writeModes(const EigenResult& r, const std::string& path) {
   for (std::size_t k = 0; k < r.modes.size(); ++k) {
     const Complex l = r.modes[k].lambda + Complex(0.0, 0.0);  // no "-0" in the file
     const double w = std::abs(l.imag());
-    csv.row(static_cast<double>(k + 1), {l.real(), l.imag(), w, w / (2 * M_PI), dampingRatio(l),
-                                          isStable(l, scale) ? 1.0 : 0.0, r.modes[k].residual});
+    csv.row(static_cast<double>(k + 1), {l.real(), l.imag(), w, w / (2 * M_PI), dampingRatio(l) + 0.0,
+                                         isStable(l, scale) ? 1.0 : 0.0, r.modes[k].residual});
   }
 }
 

@@ -1,8 +1,8 @@
 #include "solvers/eigen_solver.h"
 
+#include <Spectra/GenEigsSolver.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-#include <Spectra/GenEigsSolver.h>
 
 #include <algorithm>
 #include <chrono>
@@ -47,8 +47,8 @@ class ShiftedFactor {
       solver_->factorize(P_);
     } catch (const SingularMatrixError&) {
       throw NumericalError("eigen: the linearized matrix is singular at the " + what +
-                               " (an eigenvalue sits on it: a rigid-body mode or an unconstrained coordinate); "
-                               "move the shift, for example shift=\"-0.1\"");
+                           " (an eigenvalue sits on it: a rigid-body mode or an unconstrained coordinate); "
+                           "move the shift, for example shift=\"-0.1\"");
     }
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -62,21 +62,23 @@ class ShiftedFactor {
 };
 
 // θ-operator of the first-order form A y = λ B y, y = [x (unknowns); v (free rates)],
-// A = [0 I; −K −D], B = [E 0; 0 M] (theory (T-63)): y ↦ (A − σB)⁻¹ B y, reduced to one
-// solve with P(σ) = K + σD + σ²M (T-64).
+// A = [0 I; −K −D], B = [E 0; 0 M] (theory (T-47)): y ↦ (A − σB)⁻¹ B y, reduced to one
+// solve with P(σ) = K + σD + σ²M (T-48).
 class QuadraticOperator {
  public:
   using Scalar = double;
   QuadraticOperator(const Linearization& lin, double sigma, LinearSolverKind kind)
-      : lin_(lin), sigma_(sigma), P_(lin, sigma, sigma * sigma, kind, "shift σ = " + std::to_string(sigma)),
+      : lin_(lin),
+        sigma_(sigma),
+        P_(lin, sigma, sigma * sigma, kind, "shift σ = " + std::to_string(sigma)),
         rhs_(lin.size()) {}
   Eigen::Index rows() const { return lin_.size() + lin_.nFree; }
   double factorSeconds() const { return P_.seconds(); }
   Eigen::Index cols() const { return rows(); }
   void perform_op(const double* in, double* out) const {
     const int n = lin_.size(), nf = lin_.nFree;
-    const double* b1 = in;      // E x
-    const double* v = in + n;   // rates
+    const double* b1 = in;     // E x
+    const double* v = in + n;  // rates
     rhs_.setZero();
     multiplyAdd(lin_.M, v, nf, rhs_.data());         // b2 = M v
     multiplyAdd(lin_.D, b1, nf, rhs_.data());        // + D b1
@@ -95,7 +97,7 @@ class QuadraticOperator {
   mutable Eigen::VectorXd rhs_;
 };
 
-// θ-operator of the undamped problem K x = ν M x, ν = −λ² (T-62): x ↦ (K − sM)⁻¹ M x.
+// θ-operator of the undamped problem K x = ν M x, ν = −λ² (T-46): x ↦ (K − sM)⁻¹ M x.
 class UndampedOperator {
  public:
   using Scalar = double;
@@ -152,7 +154,7 @@ Eigen::MatrixXd toDense(const CscMatrix& A) {
 
 // The dense check path (theory §T-12.3): the constraints eliminated instead of kept,
 // q = N y with N an orthonormal basis of the null space of C_Q, and the standard
-// eigenproblem of the reduced pencil inverted about the shift, λ = σ + 1/μ (T-65), by
+// eigenproblem of the reduced pencil inverted about the shift, λ = σ + 1/μ (T-49), by
 // dense balanced QR. Multipliers of each mode follow from the coordinate rows by least
 // squares.
 std::vector<Candidate> denseModes(const Linearization& lin, double sigma) {
@@ -191,8 +193,8 @@ std::vector<Candidate> denseModes(const Linearization& lin, double sigma) {
     Eigen::VectorXcd x = Eigen::VectorXcd::Zero(n);
     x.head(nf) = N * es.eigenvectors().col(k).head(r);
     if (nm > 0) {
-      const Eigen::VectorXcd f = (lam * lam * M.topLeftCorner(nf, nf) + lam * D.topLeftCorner(nf, nf) +
-                                  K.topLeftCorner(nf, nf)) * x.head(nf);
+      const Eigen::VectorXcd f =
+          (lam * lam * M.topLeftCorner(nf, nf) + lam * D.topLeftCorner(nf, nf) + K.topLeftCorner(nf, nf)) * x.head(nf);
       x.tail(nm) = -(ct.solve(f.real()) + Complex(0, 1) * ct.solve(f.imag()));
     }
     c.push_back({lam, x});
@@ -200,10 +202,19 @@ std::vector<Candidate> denseModes(const Linearization& lin, double sigma) {
   return c;
 }
 
+double frobenius(const CscMatrix& A) {
+  double s = 0;
+  for (double v : A.values) s += v * v;
+  return std::sqrt(s);
+}
+
+// The backward error of an eigenpair of the quadratic problem (Tisseur 2000):
+// ‖(λ²M + λD + K) x‖ / ((|λ|²‖M‖ + |λ|‖D‖ + ‖K‖) ‖x‖), Frobenius norms.
 double relativeResidual(const Linearization& lin, Complex lam, const Eigen::VectorXcd& x) {
-  const Eigen::VectorXcd kx = multiply(lin.K, x), dx = multiply(lin.D, x), mx = multiply(lin.M, x);
-  const double den = std::norm(lam) * mx.norm() + std::abs(lam) * dx.norm() + kx.norm();
-  return den > 0 ? (lam * lam * mx + lam * dx + kx).norm() / den : 0.0;
+  const Eigen::VectorXcd r = lam * lam * multiply(lin.M, x) + lam * multiply(lin.D, x) + multiply(lin.K, x);
+  const double den =
+      (std::norm(lam) * frobenius(lin.M) + std::abs(lam) * frobenius(lin.D) + frobenius(lin.K)) * x.norm();
+  return den > 0 ? r.norm() / den : 0.0;
 }
 
 }  // namespace
@@ -226,6 +237,10 @@ EigenResult solveModes(const Linearization& lin, const EigenOptions& o) {
     throw InputError(
         "eigen: attribute 'frequency' needs an undamped, non-gyroscopic problem (this one has damping or "
         "gyroscopic terms, whose modes would need a complex shift); use 'shift'");
+  // Eigenvalues below 1e-7 of the mesh's highest frequency sqrt(‖K‖/‖M‖) are zero to
+  // working precision (ν = ω² carries a round-off of eps‖K‖/‖M‖, so ω one of
+  // 1.5e-8 sqrt(‖K‖/‖M‖)): rigid-body modes, reported as λ = 0, one row per vector.
+  const double zero = 1e-7 * std::sqrt(frobenius(lin.K) / std::max(frobenius(lin.M), 1e-300));
   std::vector<Candidate> cand;
   const bool small = n + lin.nFree < 2 * o.modes + 8;  // too small for a Krylov space
   if (o.method == EigenOptions::Method::Dense || small) {
@@ -240,6 +255,10 @@ EigenResult solveModes(const Linearization& lin, const EigenOptions& o) {
     arnoldi(op, std::min(o.modes + 2, n - 2), o, res, theta, V);
     for (int k = 0; k < theta.size(); ++k) {
       const Complex nu = s + 1.0 / theta[k];
+      if (std::sqrt(std::abs(nu)) <= zero) {  // a rigid-body mode: λ = 0, one row
+        cand.push_back({0.0, V.col(k)});
+        continue;
+      }
       const Complex w = std::sqrt(-nu);  // λ = ±w
       cand.push_back({w, V.col(k)});
       cand.push_back({-w, V.col(k)});
@@ -257,20 +276,26 @@ EigenResult solveModes(const Linearization& lin, const EigenOptions& o) {
   double scale = 0;
   for (const auto& c : cand) scale = std::max(scale, std::abs(c.lambda));
   const double tiny = 1e-9 * std::max(scale, 1e-300);
+  auto parallel = [](const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+    return std::abs(a.dot(b)) >= (1 - 1e-6) * a.norm() * b.norm();
+  };
   std::vector<Candidate> kept;
   for (auto& c : cand) {
-    if (std::abs(c.lambda.imag()) <= tiny) c.lambda = c.lambda.real();
-    else if (c.lambda.imag() < 0) continue;
+    if (std::abs(c.lambda) <= zero) c.lambda = 0.0;
+    if (std::abs(c.lambda.imag()) <= tiny)
+      c.lambda = c.lambda.real();
+    else if (c.lambda.imag() < 0)
+      continue;
     bool dup = false;
-    for (const auto& k : kept)
-      dup = dup || (std::abs(k.lambda - c.lambda) <= tiny && (k.x - c.x).norm() <= 1e-9 * k.x.norm());
+    for (const auto& k : kept) dup = dup || (std::abs(k.lambda - c.lambda) <= tiny && parallel(k.x, c.x));
     if (!dup) kept.push_back(std::move(c));
   }
   // The modes nearest the target, then in increasing |λ|.
   auto distance = [&](const Candidate& c) {
     return o.frequency >= 0 ? std::abs(std::abs(c.lambda) - 2 * M_PI * o.frequency) : std::abs(c.lambda - o.shift);
   };
-  std::sort(kept.begin(), kept.end(), [&](const Candidate& a, const Candidate& b) { return distance(a) < distance(b); });
+  std::sort(kept.begin(), kept.end(),
+            [&](const Candidate& a, const Candidate& b) { return distance(a) < distance(b); });
   if (static_cast<int>(kept.size()) > o.modes) kept.resize(o.modes);
   std::stable_sort(kept.begin(), kept.end(),
                    [](const Candidate& a, const Candidate& b) { return std::abs(a.lambda) < std::abs(b.lambda); });

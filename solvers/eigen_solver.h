@@ -25,8 +25,8 @@ struct EigenOptions {
   /// otherwise; quadratic: always the first-order form; dense: constraints eliminated by
   /// a null-space basis, dense QR of the reduced first-order form (small models, checks).
   enum class Method { Auto, Quadratic, Dense } method = Method::Auto;
-  double tol = 1e-10;        ///< Ritz value tolerance (Spectra's relative criterion)
-  int maxRestarts = 1000;    ///< Arnoldi restarts before giving up
+  double tol = 1e-10;      ///< Ritz value tolerance (Spectra's relative criterion)
+  int maxRestarts = 1000;  ///< Arnoldi restarts before giving up
   LinearSolverKind linear = LinearSolverKind::Klu;
 };
 
@@ -34,19 +34,20 @@ struct EigenMode {
   std::complex<double> lambda;  ///< eigenvalue [1/s]: λ = −ζω ± iω_d
   /// Free coordinates of the eigenvector, scaled so that its largest entry is 1.
   Eigen::VectorXcd shape;
-  /// ‖(λ²M + λD + K) x‖ / (|λ|²‖M x‖ + |λ|‖D x‖ + ‖K x‖) over the unknowns, with the
-  /// multipliers of the eigenvector: how well the pair solves the linearized equations.
+  /// Backward error ‖(λ²M + λD + K) x‖ / ((|λ|²‖M‖ + |λ|‖D‖ + ‖K‖) ‖x‖) over the
+  /// unknowns (Frobenius norms, x with its multipliers): how well the pair solves the
+  /// linearized equations.
   double residual = 0;
 };
 
 struct EigenResult {
-  std::vector<EigenMode> modes;  ///< increasing |λ|; of a complex pair the one with Im λ > 0
-  std::string method;            ///< "undamped", "quadratic" or "dense"
-  bool symmetric = false;        ///< K and M symmetric at the state
+  std::vector<EigenMode> modes;      ///< increasing |λ|; of a complex pair the one with Im λ > 0
+  std::string method;                ///< "undamped", "quadratic" or "dense"
+  bool symmetric = false;            ///< K and M symmetric at the state
   int restarts = 0, operations = 0;  ///< Arnoldi restarts, operator applications
-  double seconds = 0;            ///< wall time of factorization and iteration [s]
-  double factorSeconds = 0;      ///< of which the shifted matrix' factorization [s]
-  double vectorSeconds = 0;      ///< of which the Ritz vectors [s]
+  double seconds = 0;                ///< wall time of factorization and iteration [s]
+  double factorSeconds = 0;          ///< of which the shifted matrix' factorization [s]
+  double vectorSeconds = 0;          ///< of which the Ritz vectors [s]
 };
 
 /// Solves for the modes of `lin`. Throws InputError for an option the problem does not

@@ -17,7 +17,8 @@ double maxAbs(const CscMatrix& A) {
 double asymmetry(const CscMatrix& A) {
   double m = 0;
   for (int j = 0; j < A.n; ++j)
-    for (int p = A.colPtr[j]; p < A.colPtr[j + 1]; ++p) m = std::max(m, std::abs(A.values[p] - A.coeff(j, A.rowIdx[p])));
+    for (int p = A.colPtr[j]; p < A.colPtr[j + 1]; ++p)
+      m = std::max(m, std::abs(A.values[p] - A.coeff(j, A.rowIdx[p])));
   return m;
 }
 
@@ -44,9 +45,7 @@ Linearization linearize(System& sys, const State& s) {
   return lin;
 }
 
-bool Linearization::undamped(double tol) const {
-  return maxAbs(D) <= tol * std::max({maxAbs(K), maxAbs(M), 1e-300});
-}
+bool Linearization::undamped(double tol) const { return maxAbs(D) <= tol * std::max({maxAbs(K), maxAbs(M), 1e-300}); }
 
 bool Linearization::symmetric(double tol) const {
   return asymmetry(K) <= tol * std::max(maxAbs(K), 1e-300) && asymmetry(M) <= tol * std::max(maxAbs(M), 1e-300);

@@ -18,7 +18,9 @@ TEST(Demos, RotatingDeploymentDeploysAndLagsBehindTheRotation) {
   // Coriolis: deploying outward in a counter-clockwise rotating frame bends the boom
   // clockwise (negative y in the hub frame).
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] > 2.5) EXPECT_LT(y[i], 0.0) << t[i];
+    if (t[i] > 2.5) {
+      EXPECT_LT(y[i], 0.0) << t[i];
+    }
 }
 
 TEST(Demos, VehicleCrossesTheBridgeOnItsSuspension) {

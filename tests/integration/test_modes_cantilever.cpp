@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 #include <cstdio>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "elements/beam2d.h"
 #include "tests/support/model_run.h"
@@ -134,8 +134,9 @@ TEST_F(CantileverModes, ThickBeamConvergesAtSecondOrderToTimoshenko) {
   }
   for (int k = 0; k < 5; ++k) {
     const double p1 = std::log2(err[1][k] / err[2][k]), p2 = std::log2(err[2][k] / err[3][k]);
-    std::printf("[table] cantilever s=20 mode %d: exact %.6f, rel. error n=16..128 %.2e %.2e %.2e %.2e, order %.2f %.2f\n",
-                k + 1, exact[k], err[0][k], err[1][k], err[2][k], err[3][k], p1, p2);
+    std::printf(
+        "[table] cantilever s=20 mode %d: exact %.6f, rel. error n=16..128 %.2e %.2e %.2e %.2e, order %.2f %.2f\n",
+        k + 1, exact[k], err[0][k], err[1][k], err[2][k], err[3][k], p1, p2);
     EXPECT_NEAR(p2, 2.0, 0.1) << "mode " << k + 1;
     EXPECT_LT(err[3][k], 2e-3) << "mode " << k + 1;
   }

@@ -72,9 +72,9 @@ double worstRelative(const std::vector<double>& a, const std::vector<double>& b)
 
 TEST(SpaghettiModes, ShippedModelIsTheSlidingSceneOfThisTest) {
   std::vector<double> shipped;
-  for (const auto& m : test::modesOf("models/paper/sliding_spaghetti_modes.xml", {{"n_in", "25"}, {"n_out", "125"},
-                                                                                  {"modes", "6"}})
-                           .modes)
+  for (const auto& m :
+       test::modesOf("models/paper/sliding_spaghetti_modes.xml", {{"n_in", "25"}, {"n_out", "125"}, {"modes", "6"}})
+           .modes)
     shipped.push_back(m.lambda.imag());
   EXPECT_LT(worstRelative(shipped, omegas(slidingSpaghetti(25, 125, 1))), 1e-9);
 }
@@ -90,9 +90,10 @@ TEST(SpaghettiModes, SlidingModelEqualsAConventionalBeamOnTheSameMesh) {
       const auto a = omegas(slidingSpaghetti(nIn, 5 * nIn, axialScale));
       const auto b = omegas(conventionalSpaghetti(nIn, 5 * nIn, axialScale));
       rows.push_back({nIn, axialScale, worstRelative(a, b)});
-      std::printf("[table] spaghetti modes EA x%g, %d+%d elements: omega_1..6 SBF %.6f %.6f %.6f %.6f %.6f %.6f, "
-                  "max rel. difference to BeamGE2D %.2e\n",
-                  axialScale, nIn, 5 * nIn, a[0], a[1], a[2], a[3], a[4], a[5], rows.back().diff);
+      std::printf(
+          "[table] spaghetti modes EA x%g, %d+%d elements: omega_1..6 SBF %.6f %.6f %.6f %.6f %.6f %.6f, "
+          "max rel. difference to BeamGE2D %.2e\n",
+          axialScale, nIn, 5 * nIn, a[0], a[1], a[2], a[3], a[4], a[5], rows.back().diff);
     }
   // Independent of the mesh: the difference is the models', not the discretizations'.
   for (std::size_t i = 0; i < rows.size(); i += 2) EXPECT_NEAR(rows[i].diff, rows[i + 1].diff, 0.05 * rows[i].diff);

@@ -29,8 +29,10 @@ std::vector<Complex> rows(std::vector<Complex> l) {
   for (auto x : l) scale = std::max(scale, std::abs(x));
   std::vector<Complex> r;
   for (auto x : l) {
-    if (std::abs(x.imag()) <= 1e-9 * scale) r.push_back(x.real());
-    else if (x.imag() > 0) r.push_back(x);
+    if (std::abs(x.imag()) <= 1e-9 * scale)
+      r.push_back(x.real());
+    else if (x.imag() > 0)
+      r.push_back(x);
   }
   std::sort(r.begin(), r.end(), [](Complex a, Complex b) {
     const double d = std::abs(a) - std::abs(b);
@@ -63,11 +65,11 @@ std::vector<Complex> galerkin(double v, double P, double EI, double mu, double L
 
 std::vector<Complex> modelRows(double v, double P, int n, double EI = 1, int modes = 6, double EA = 1e7) {
   const EigenResult r = test::modesOf(kModel, {{"v", test::formatNumber(v)},
-                                                {"P", test::formatNumber(P)},
-                                                {"EI", test::formatNumber(EI)},
-                                                {"EA", test::formatNumber(EA)},
-                                                {"n", std::to_string(n)},
-                                                {"modes", std::to_string(modes)}});
+                                               {"P", test::formatNumber(P)},
+                                               {"EI", test::formatNumber(EI)},
+                                               {"EA", test::formatNumber(EA)},
+                                               {"n", std::to_string(n)},
+                                               {"modes", std::to_string(modes)}});
   std::vector<Complex> l;
   for (const auto& m : r.modes) l.push_back(m.lambda);
   return rows(l);
@@ -98,8 +100,8 @@ TEST_F(TravellingBeamModes, FrequenciesAgainstSpeedMatchGalerkin) {
         errExtrapolated = std::max(errExtrapolated, std::abs((4.0 * b[k] - a[k]) / 3.0 - ref[k]) / scale);
       }
       std::printf("[table] travelling beam P=%g v=%.4f: lambda_1..3 model(128) %s, Galerkin %s\n", P, v,
-                  (std::to_string(b[0].real()) + "+" + std::to_string(b[0].imag()) + "i " + std::to_string(b[1].imag()) +
-                   "i " + std::to_string(b[2].imag()) + "i")
+                  (std::to_string(b[0].real()) + "+" + std::to_string(b[0].imag()) + "i " +
+                   std::to_string(b[1].imag()) + "i " + std::to_string(b[2].imag()) + "i")
                       .c_str(),
                   (std::to_string(ref[0].real()) + "+" + std::to_string(ref[0].imag()) + "i " +
                    std::to_string(ref[1].imag()) + "i " + std::to_string(ref[2].imag()) + "i")
@@ -147,8 +149,9 @@ TEST_F(TravellingBeamModes, TravellingStringFrequencies) {
     for (int k = 0; k < 3; ++k) {
       const double exact = (k + 1) * M_PI * (c * c - v * v) / c;
       const double e64 = std::abs(a[k] - Complex(0, exact)) / exact, e128 = std::abs(b[k] - Complex(0, exact)) / exact;
-      std::printf("[table] travelling string v/c=%.1f mode %d: exact %.6f, n=256 %.6f, rel. error n=128 %.1e n=256 %.1e\n",
-                  ratio, k + 1, exact, b[k].imag(), e64, e128);
+      std::printf(
+          "[table] travelling string v/c=%.1f mode %d: exact %.6f, n=256 %.6f, rel. error n=128 %.1e n=256 %.1e\n",
+          ratio, k + 1, exact, b[k].imag(), e64, e128);
       // Second order in the wave number of the stretched mesh, k h with k = ω/(c − v): the
       // error itself grows towards v = c; the extrapolated value must be exact.
       const double extrapolated = (4 * b[k].imag() - a[k].imag()) / 3;
@@ -162,8 +165,8 @@ TEST_F(TravellingBeamModes, TravellingStringFrequencies) {
 // grows linearly along the span (a travelling-wave component).
 TEST_F(TravellingBeamModes, TravellingStringModeHasTheTravellingWavePhase) {
   const double P = 10, EA = 1e6, mu = 1 / (1 + P / EA), c = std::sqrt(P / mu), v = 0.6 * c;
-  Scene sc = test::loadModel(kModel, {{"v", test::formatNumber(v)}, {"P", "10"}, {"EI", "1e-8"}, {"EA", "1e6"}, {"n", "128"},
-                                      {"modes", "2"}});
+  Scene sc = test::loadModel(
+      kModel, {{"v", test::formatNumber(v)}, {"P", "10"}, {"EI", "1e-8"}, {"EA", "1e6"}, {"n", "128"}, {"modes", "2"}});
   const EigenResult r = test::modesOf(sc);
   const auto& beam = dynamic_cast<const Beam2D&>(*sc.model.find("beam"));
   for (int k = 0; k < 2; ++k) {
@@ -178,7 +181,8 @@ TEST_F(TravellingBeamModes, TravellingStringModeHasTheTravellingWavePhase) {
       d = std::remainder(d, M_PI);  // the sine changes sign: the phase is defined mod π
       worst = std::max(worst, std::abs(d));
     }
-    std::printf("[table] travelling string v/c=0.6 mode %d: max phase deviation from beta x = %.2e rad\n", k + 1, worst);
+    std::printf("[table] travelling string v/c=0.6 mode %d: max phase deviation from beta x = %.2e rad\n", k + 1,
+                worst);
     EXPECT_LT(worst, 1e-3);
   }
 }

@@ -23,7 +23,9 @@ TEST(Render, PvbatchRendersFrameAndOverlayToPng) {
     const std::string cmd =
         "xvfb-run -a pvbatch " + script + " " + pvd + " " + mode + " -o " + png + " > " + dir + "/render.log 2>&1";
     // xvfb-run -a occasionally loses the race for a free display: one retry.
-    if (std::system(cmd.c_str()) != 0) ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    if (std::system(cmd.c_str()) != 0) {
+      ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    }
     ASSERT_TRUE(std::filesystem::exists(png));
     EXPECT_GT(std::filesystem::file_size(png), 2000u);
   }

@@ -46,7 +46,9 @@ TEST(SpaghettiDynamic, RunsToFourSecondsAndRetrievesTheBeam) {
   double dev = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     dev = std::max(dev, std::abs(X[i] - (X[0] - s[i])));
-    if (t[i] < 1.0) EXPECT_LT(u2[i], -1.5) << "the tip hangs below the guide axis at the start, t=" << t[i];
+    if (t[i] < 1.0) {
+      EXPECT_LT(u2[i], -1.5) << "the tip hangs below the guide axis at the start, t=" << t[i];
+    }
   }
   // The opening's material point follows the retrieved length up to the axial stretch of
   // the pulled part (N/EA ≈ 1e-3 over 4 m).

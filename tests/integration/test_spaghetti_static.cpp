@@ -58,7 +58,9 @@ TEST(SpaghettiStatic, WithoutTheOpeningTermTheGuideExertsTheEshelbyForce) {
     std::printf("[table] spaghetti static n=%d term=0: u1=%.6f u2=%.6f lambda_axial=%.4f\n", n, r.u1, r.u2,
                 r.lambdaAxial);
     // ≈ M²/(2 EI) with M ≈ −2302 N m at the opening: 429 N on every mesh (≥ 24 elements).
-    if (n >= 24) EXPECT_NEAR(-r.lambdaAxial, 429.0, 2.0) << n;
+    if (n >= 24) {
+      EXPECT_NEAR(-r.lambdaAxial, 429.0, 2.0) << n;
+    }
     if (n == 600) {
       EXPECT_NEAR(r.u1, -0.548704, 5e-6);
       EXPECT_NEAR(r.u2, -2.145017, 5e-6);

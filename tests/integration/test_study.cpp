@@ -137,7 +137,9 @@ TEST(Study, InterruptedStudyIsValidAndResumeRunsOnlyWhatIsMissing) {
   // Runs completed before the interruption were kept as they were, not run again.
   const auto wall = all.col("wall_seconds"), status0 = part.col("exit_code");
   for (std::size_t i = 0; i < part.size(); ++i)
-    if (status0[i] == 0) EXPECT_EQ(wall[i], firstWall[i]) << "run " << i;
+    if (status0[i] == 0) {
+      EXPECT_EQ(wall[i], firstWall[i]) << "run " << i;
+    }
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 
 #include <Eigen/Dense>
 
-#include "solvers/eigen_solver.h"
 #include "scene/standard_tags.h"
+#include "solvers/eigen_solver.h"
 #include "solvers/linearization.h"
 #include "tests/support/finite_difference.h"
 #include "tests/support/model_run.h"
@@ -73,19 +73,23 @@ TEST_P(LinearizationOfShippedModels, MatricesAreTheResidualsDerivatives) {
     Eigen::VectorXd r;
     sys.residual(s.eval(), r);
     const double h = part == 0 ? 1e-7 : 1e-3;
-    const double roundOff = 100 * 2.2e-16 * r.head(n).cwiseAbs().maxCoeff() / h / std::max(1.0, F.cwiseAbs().maxCoeff());
-    EXPECT_LT(test::relDiff(A.leftCols(ncol), F), std::max(part == 0 ? 1e-6 : 1e-9, roundOff)) << "matrix " << "KDM"[part];
-    if (part > 0 && n > nf) EXPECT_EQ(A.rightCols(n - nf).cwiseAbs().maxCoeff(), 0.0) << "multiplier columns of " << "KDM"[part];
+    const double roundOff =
+        100 * 2.2e-16 * r.head(n).cwiseAbs().maxCoeff() / h / std::max(1.0, F.cwiseAbs().maxCoeff());
+    EXPECT_LT(test::relDiff(A.leftCols(ncol), F), std::max(part == 0 ? 1e-6 : 1e-9, roundOff)) << "matrix "
+                                                                                               << "KDM"[part];
+    if (part > 0 && n > nf) {
+      EXPECT_EQ(A.rightCols(n - nf).cwiseAbs().maxCoeff(), 0.0) << "multiplier columns of "
+                                                                << "KDM"[part];
+    }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, LinearizationOfShippedModels, ::testing::ValuesIn(kModels),
-                         [](const auto& info) {
-                           std::string s = info.param.file;
-                           s = s.substr(s.rfind('/') + 1);
-                           s = s.substr(0, s.find('.'));
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(Models, LinearizationOfShippedModels, ::testing::ValuesIn(kModels), [](const auto& p) {
+  std::string s = p.param.file;
+  s = s.substr(s.rfind('/') + 1);
+  s = s.substr(0, s.find('.'));
+  return s;
+});
 
 class EigenSolverPaths : public ::testing::Test {
  protected:
