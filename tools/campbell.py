@@ -112,7 +112,7 @@ def main():
     fig.savefig(a.output, dpi=120)
     if a.csv:
         with open(a.csv, "w", newline="") as f:
-            w = csv.writer(f)
+            w = csv.writer(f, lineterminator="\n")
             w.writerow([a.param, "mode", "real", "imag", "stable"])
             w.writerows(table)
     print(f"campbell.py: {a.output} ({len(runs)} runs, {len(divergence)} divergent and {len(flutter)} fluttering "

@@ -39,7 +39,7 @@ def main():
     a = ap.parse_args()
     lo, hi, step = (float(x) for x in a.v.split(":"))
     with open(a.output, "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(["v"] + [f"omega_{m + 1}" for m in range(a.modes)])
         for v in np.arange(lo, hi + 0.5 * step, step):
             lam = eigenvalues(v, a.P, a.EI, a.rhoA, a.L, a.terms)

@@ -41,9 +41,15 @@ Csv readCsv(const std::string& path) {
   if (!f) throw std::runtime_error("cannot read " + path);
   Csv c;
   std::string line;
+  // RFC 4180 lines end in CRLF; ours in LF. Either is read.
+  auto chomp = [](std::string& l) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+  };
   std::getline(f, line);
+  chomp(line);
   c.header = splitCsvLine(line);
   while (std::getline(f, line)) {
+    chomp(line);
     std::vector<double> r;
     for (const auto& cell : splitCsvLine(line)) r.push_back(cellValue(cell));
     while (r.size() < c.header.size()) r.push_back(std::numeric_limits<double>::quiet_NaN());
