@@ -10,7 +10,7 @@ PrescribedCoordinates::PrescribedCoordinates(std::string name, std::vector<Item>
 }
 
 void PrescribedCoordinates::prepare(DofMap& dofs) {
-  for (const Item& it : items_) dofs.drive(it.coord, it.f, typeName() + " '" + name() + "'");
+  for (const Item& it : items_) dofs.drive(it.coord, it.f, typeName() + " '" + name() + "'", it.control);
 }
 
 void PrescribedCoordinates::bind(const DofMap& dofs, SparseAssembler&) {

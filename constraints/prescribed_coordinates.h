@@ -17,6 +17,7 @@ class PrescribedCoordinates final : public Component {
     CoordId coord;
     TimeFunctionPtr f;
     std::string component;  ///< label for sensors ("u1")
+    LoadControl control{};  ///< scaled by the static load factor when controlled
   };
   PrescribedCoordinates(std::string name, std::vector<Item> items);
   std::string typeName() const override { return "prescribe"; }

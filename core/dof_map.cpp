@@ -9,7 +9,7 @@ CoordId DofMap::addCoordinates(int n, const CoordinateOwner* owner) {
   require(!finalized_, "DofMap::addCoordinates after finalize()");
   const CoordId first = nCoords();
   int& local = ownedCount_[owner];
-  for (int i = 0; i < n; ++i) coords_.push_back({owner, local++, nullptr, "", -1});
+  for (int i = 0; i < n; ++i) coords_.push_back({owner, local++, nullptr, "", {}, -1});
   return first;
 }
 
@@ -20,7 +20,7 @@ MultId DofMap::addMultipliers(int n, const CoordinateOwner* owner) {
   return first;
 }
 
-void DofMap::drive(CoordId c, TimeFunctionPtr f, const std::string& by) {
+void DofMap::drive(CoordId c, TimeFunctionPtr f, const std::string& by, LoadControl control) {
   require(!finalized_, "DofMap::drive after finalize()");
   require(f != nullptr, "DofMap::drive: null function");
   Coord& co = coords_.at(c);
@@ -29,6 +29,7 @@ void DofMap::drive(CoordId c, TimeFunctionPtr f, const std::string& by) {
                      co.drivenBy);
   co.driver = std::move(f);
   co.drivenBy = by;
+  co.control = control;
 }
 
 void DofMap::finalize() {
@@ -42,7 +43,7 @@ void DofMap::finalize() {
     Coord& c = coords_[id];
     c.index = c.driver ? nextDriven++ : nextFree++;
     owner_of_index_[c.index] = id;
-    if (c.driver) drivenList_.push_back({c.index, c.driver.get()});
+    if (c.driver) drivenList_.push_back({c.index, c.driver.get(), c.control});
   }
   for (MultId m = 0; m < nMult(); ++m) {
     mults_[m].index = nFree_ + m;

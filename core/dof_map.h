@@ -23,6 +23,14 @@ class CoordinateOwner;
 using CoordId = int;
 using MultId = int;
 
+/// How a driven coordinate responds to the static load factor λ (docs/theory.md
+/// §T-13.1): not at all, or, when `controlled`, as base + λ (f(t) − base), so that
+/// statics can be driven by a displacement as well as by a force.
+struct LoadControl {
+  bool controlled = false;
+  double base = 0;  ///< its value at λ = 0 [m, rad]
+};
+
 class DofMap {
  public:
   /// Adds `n` coordinates owned by `owner`; returns the id of the first (ids are
@@ -32,7 +40,7 @@ class DofMap {
   MultId addMultipliers(int n, const CoordinateOwner* owner);
   /// Eliminates coordinate `c`: it follows `f`. Throws InputError when `c` is already
   /// driven (two prescriptions of one coordinate). `by` names the prescribing object.
-  void drive(CoordId c, TimeFunctionPtr f, const std::string& by);
+  void drive(CoordId c, TimeFunctionPtr f, const std::string& by, LoadControl control = {});
   bool isDriven(CoordId c) const { return coords_.at(c).driver != nullptr; }
   /// Marks a free coordinate whose initial rate is not given but follows from the
   /// velocity constraints (e.g. a free domain boundary X_k).
@@ -61,6 +69,7 @@ class DofMap {
   struct Driven {
     int index;
     const TimeFunction* f;
+    LoadControl control;
   };
   const std::vector<Driven>& driven() const { return drivenList_; }
 
@@ -73,6 +82,7 @@ class DofMap {
     int local;
     TimeFunctionPtr driver;
     std::string drivenBy;
+    LoadControl control;
     int index = -1;
     bool rateFromConstraints = false;
   };

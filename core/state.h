@@ -10,10 +10,13 @@ namespace slidebeam {
 struct State {
   double t = 0;  ///< time [s]
   Eigen::VectorXd z, zd, zdd;
+  /// Static load factor λ: scales applied loads and controlled prescriptions (1 in
+  /// dynamics unless a path-following statics ended elsewhere).
+  double loadFactor = 1.0;
 
   explicit State(int n = 0)
       : z(Eigen::VectorXd::Zero(n)), zd(Eigen::VectorXd::Zero(n)), zdd(Eigen::VectorXd::Zero(n)) {}
-  Eval eval(double loadFactor = 1.0) const { return {t, z.data(), zd.data(), zdd.data(), loadFactor}; }
+  Eval eval() const { return {t, z.data(), zd.data(), zdd.data(), loadFactor}; }
 };
 
 }  // namespace slidebeam

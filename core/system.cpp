@@ -40,9 +40,10 @@ State System::makeState(double t, bool check) const {
 void System::applyDriven(State& s) const {
   for (const auto& d : dofs_.driven()) {
     const TimeValue v = d.f->eval(s.t);
-    s.z[d.index] = v.p;
-    s.zd[d.index] = v.v;
-    s.zdd[d.index] = v.a;
+    const double l = d.control.controlled ? s.loadFactor : 1.0;
+    s.z[d.index] = d.control.base + l * (v.p - d.control.base);
+    s.zd[d.index] = l * v.v;
+    s.zdd[d.index] = l * v.a;
   }
 }
 

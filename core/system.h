@@ -46,7 +46,8 @@ class System {
   /// their functions; with `check`, components verify it (InputError, e.g. a joint
   /// whose markers do not meet). Tests of tangents on arbitrary states skip the check.
   State makeState(double t = 0, bool check = true) const;
-  /// Sets value, rate and acceleration of every driven coordinate at s.t.
+  /// Sets value, rate and acceleration of every driven coordinate at s.t (controlled
+  /// ones scaled by s.loadFactor).
   void applyDriven(State& s) const;
 
   /// r = residual over all unified rows (driven rows hold reaction forces).

@@ -63,6 +63,14 @@ DynamicAnalysis& Model::addDynamic(IntegratorOptions o, double tEnd) {
   return ref;
 }
 
+bool Model::writesLoadFactor() const {
+  // A model with statics reports the load factor of every row (a load-displacement path
+  // is then two columns of sensors.csv).
+  for (const auto& a : analyses_)
+    if (a->name() == "static") return true;
+  return false;
+}
+
 EigenAnalysis& Model::addEigen(EigenAnalysisOptions o) {
   o.consistent = analyses_.empty() || analyses_.back()->name() != "dynamic";
   auto a = std::make_unique<EigenAnalysis>(o);
@@ -110,6 +118,7 @@ RunResult Model::run(const RunSettings& settings) {
     finalize();
     OutputOptions opt = output_;
     opt.dir = settings.outDir;
+    opt.loadFactorColumn = writesLoadFactor();
     opt.stem = settings.stem;
     opt.allLoadSteps = settings.allLoadSteps;
     opt.keepTable = settings.keepTable;

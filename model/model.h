@@ -124,6 +124,9 @@ class Model {
   EigenAnalysis& addEigen(EigenAnalysisOptions o = {});
   Analysis& addAnalysis(std::unique_ptr<Analysis> a);
   const std::vector<std::unique_ptr<Analysis>>& analyses() const { return analyses_; }
+  /// True when sensors.csv gets the column `lambda` (the load factor) after `t`: the
+  /// model has a static analysis.
+  bool writesLoadFactor() const;
   /// Time at which the next analysis would start [s].
   double endTime() const;
 

@@ -15,8 +15,18 @@ std::vector<std::string> sensorColumns(const std::vector<std::unique_ptr<Sensor>
   return c;
 }
 
+namespace {
+
+std::vector<std::string> columns(const std::vector<std::unique_ptr<Sensor>>& sensors, bool loadFactor) {
+  std::vector<std::string> c = sensorColumns(sensors);
+  if (loadFactor) c.insert(c.begin(), "lambda");
+  return c;
+}
+
+}  // namespace
+
 Output::Output(const System& sys, const std::vector<std::unique_ptr<Sensor>>& sensors, OutputOptions opt)
-    : sys_(sys), sensors_(sensors), opt_(std::move(opt)), table_(sensorColumns(sensors)) {
+    : sys_(sys), sensors_(sensors), opt_(std::move(opt)), table_(columns(sensors, opt_.loadFactorColumn)) {
   if (!opt_.dir.empty()) {
     csv_ = std::make_unique<CsvWriter>(opt_.dir + "/sensors.csv", table_.columns());
     if (opt_.vtk) vtk_ = std::make_unique<VtkSeriesWriter>(opt_.dir, opt_.stem);
@@ -39,6 +49,7 @@ void Output::writeRow(const State& s) {
     res = &r;
   }
   SensorContext c{sys_, s, res, needEnergy_ ? &energy_ : nullptr};
+  if (opt_.loadFactorColumn) v.push_back(s.loadFactor);
   for (const auto& sn : sensors_) sn->evaluate(c, v);
   if (csv_) csv_->row(s.t, v);
   if (opt_.keepTable) table_.addRow(s.t, v);

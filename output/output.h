@@ -24,6 +24,7 @@ struct OutputOptions {
   bool vtk = true;
   bool allLoadSteps = false;  ///< write every static load increment (same t)
   bool keepTable = true;      ///< keep the rows in memory too (table())
+  bool loadFactorColumn = false;  ///< a column `lambda` (the state's load factor) after `t`
 };
 
 class Output {

@@ -44,6 +44,14 @@ CoordId coordinateOf(const Tag& t, SceneBuilder& b, const std::string& attr, con
   return beam.coord(beam.nodeAt(xi), componentOf(t, attr, c));
 }
 
+// The value of a coordinate at rest: beam coordinates are displacements (0); masses
+// and bodies keep their initial position.
+double restValue(const Tag& t, SceneBuilder& b, const std::string& c) {
+  if (t.has("mass")) return b.ref<PointMass2D>(t, "mass", "pointMass").initialPosition()[c == "x" ? 0 : 1];
+  if (t.has("body")) return b.ref<RigidBody2D>(t, "body", "rigidBody").initialPose()[c == "x" ? 0 : c == "y" ? 1 : 2];
+  return 0.0;
+}
+
 void fixTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   std::vector<PrescribedCoordinates::Item> items;
@@ -59,15 +67,19 @@ void fixTag(const Tag& t, SceneBuilder& b) {
     t.noChildren();
     return;
   }
-  for (const auto& c : t.words("coordinates")) {
+  const std::vector<std::string> coords = t.words("coordinates");
+  const std::vector<double> offsets = t.vector("offsets", std::vector<double>(coords.size(), 0.0));
+  if (offsets.size() != coords.size())
+    t.fail("offsets", "give one offset per coordinate (" + std::to_string(coords.size()) + ")");
+  const bool controlled = t.flag("controlled", false);
+  if (controlled && !t.has("offsets")) t.fail("controlled", "a controlled <fix> needs offsets (scaled by the load factor)");
+  for (std::size_t i = 0; i < coords.size(); ++i) {
+    const std::string& c = coords[i];
     const CoordId id = coordinateOf(t, b, "coordinates", c);
     for (const auto& it : items)
       if (it.coord == id) t.fail("coordinates", "'" + c + "' is listed twice");
-    // Beam coordinates are displacements (fixed at 0); masses keep their initial position.
-    double v = 0.0;
-    if (t.has("mass")) v = b.ref<PointMass2D>(t, "mass", "pointMass").initialPosition()[c == "x" ? 0 : 1];
-    if (t.has("body")) v = b.ref<RigidBody2D>(t, "body", "rigidBody").initialPose()[c == "x" ? 0 : c == "y" ? 1 : 2];
-    items.push_back({id, std::make_shared<ConstantFunction>(v), c});
+    const double v = restValue(t, b, c);
+    items.push_back({id, std::make_shared<ConstantFunction>(v + offsets[i]), c, {controlled, v}});
   }
   b.model().add(std::make_unique<PrescribedCoordinates>(name, items));
   t.noChildren();
@@ -91,7 +103,9 @@ void prescribeTag(const Tag& t, SceneBuilder& b) {
   } else {
     t.fail("value", "give value (an expression of t) or acceleration");
   }
-  b.model().add(std::make_unique<PrescribedCoordinates>(name, std::vector<PrescribedCoordinates::Item>{{id, f, c}}));
+  const LoadControl control{t.flag("controlled", false), restValue(t, b, c)};
+  b.model().add(
+      std::make_unique<PrescribedCoordinates>(name, std::vector<PrescribedCoordinates::Item>{{id, f, c, control}}));
   t.noChildren();
 }
 

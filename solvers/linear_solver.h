@@ -27,6 +27,9 @@ class LinearSolver {
     double nnzL = 0, nnzU = 0;
   };
   virtual FactorSize factorSize() const = 0;
+  /// Sign of det(A) of the last factorization (+1 or −1): a change along a static path
+  /// marks a limit or bifurcation point (docs/theory.md §T-13.3).
+  virtual int determinantSign() const = 0;
 
  protected:
   int count_ = 0;

@@ -14,6 +14,22 @@
 namespace slidebeam {
 namespace {
 
+// Sign of a permutation vector (by its cycles: a cycle of length L has sign (−1)^(L−1)).
+int permutationSign(const int* p, int n) {
+  std::vector<char> seen(n, 0);
+  int sign = 1;
+  for (int i = 0; i < n; ++i) {
+    if (seen[i]) continue;
+    int len = 0;
+    for (int j = i; !seen[j]; j = p[j]) {
+      seen[j] = 1;
+      ++len;
+    }
+    if (len % 2 == 0) sign = -sign;
+  }
+  return sign;
+}
+
 class KluSolver final : public LinearSolver {
  public:
   // Defaults: AMD ordering and row scaling by the maximum; COLAMD fills 10x more here,
@@ -54,6 +70,17 @@ class KluSolver final : public LinearSolver {
   FactorSize factorSize() const override {
     if (!num_) return {};
     return {static_cast<double>(num_->lnz), static_cast<double>(num_->unz)};
+  }
+
+  // KLU factors P R⁻¹ A Q = L U block by block (BTF): det A = sign(P) sign(Q) Π U_ii
+  // Π R_i with positive row scales R and unit-diagonal L.
+  int determinantSign() const override {
+    require(num_ != nullptr, "KluSolver::determinantSign before factorize");
+    int sign = permutationSign(num_->Pnum, n_) * permutationSign(sym_->Q, n_);
+    const double* u = static_cast<const double*>(num_->Udiag);
+    for (int i = 0; i < n_; ++i)
+      if (u[i] < 0) sign = -sign;
+    return sign;
   }
 
   void solve(double* b) override {
@@ -100,6 +127,13 @@ class UmfpackSolver final : public LinearSolver {
     int lnz, unz, nr, nc, nzud;
     umfpack_di_get_lunz(&lnz, &unz, &nr, &nc, &nzud, num_);
     return {static_cast<double>(lnz), static_cast<double>(unz)};
+  }
+
+  int determinantSign() const override {
+    require(num_ != nullptr, "UmfpackSolver::determinantSign before factorize");
+    double mx = 0, ex = 0, info[UMFPACK_INFO];
+    umfpack_di_get_determinant(&mx, &ex, num_, info);
+    return mx < 0 ? -1 : 1;
   }
 
   void solve(double* b) override {

@@ -8,24 +8,28 @@ namespace slidebeam {
 
 class StaticSolver::Problem final : public NonlinearProblem {
  public:
-  Problem(System& sys, State& s, double factor) : sys_(sys), s_(s), factor_(factor) {}
+  Problem(System& sys, State& s, double factor) : sys_(sys), s_(s) {
+    s_.loadFactor = factor;
+    sys_.applyDriven(s_);  // controlled prescriptions follow the factor (theory §T-13.1)
+    s_.zd.setZero();
+    s_.zdd.setZero();
+  }
   int size() const override { return sys_.nUnknowns(); }
   int numCoordinates() const override { return sys_.dofs().nFree(); }
   void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
     s_.z.head(size()) = x;
-    sys_.residual(s_.eval(factor_), full_);
+    sys_.residual(s_.eval(), full_);
     r = full_.head(size());
   }
   const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
     s_.z.head(size()) = x;
-    sys_.jacobian(s_.eval(factor_), {1.0, 0.0, 0.0});
+    sys_.jacobian(s_.eval(), {1.0, 0.0, 0.0});
     return sys_.matrix();
   }
 
  private:
   System& sys_;
   State& s_;
-  double factor_;
   Eigen::VectorXd full_;
 };
 
@@ -62,6 +66,7 @@ bool StaticSolver::solve(State& s, const std::function<void(const State&, double
       rec = e.record();
     } catch (const SingularMatrixError& e) {
       s.z = saved;  // never leave a diverged iterate behind (it would be drawn)
+      s.loadFactor = done;
       std::ostringstream os;
       os << "statics: singular stiffness matrix at load factor " << target;
       if (e.column() >= 0) os << "; unconstrained: " << sys_.dofs().label(e.column());
@@ -75,6 +80,7 @@ bool StaticSolver::solve(State& s, const std::function<void(const State&, double
     }
     if (!ok) {
       s.z = saved;
+      s.loadFactor = done;
       if (bisections >= opt_.maxBisections) {
         std::ostringstream os;
         os << "statics: " << (why.empty() ? "non-finite state" : why) << " at load factor " << target << " after "

@@ -130,7 +130,8 @@ PreparedStudy::PreparedStudy(const StudyOptions& opt) : opt_(opt) {
   Overrides first = opt_.sets;
   for (std::size_t j = 0; j < plan_.names.size(); ++j) first.emplace_back(plan_.names[j], plan_.values[0][j]);
   const Scene scene = loadScene(opt_.scene, first, allTags());
-  const std::vector<std::string> columns = sensorColumns(scene.model.sensors());
+  std::vector<std::string> columns = sensorColumns(scene.model.sensors());
+  if (scene.model.writesLoadFactor()) columns.insert(columns.begin(), "lambda");
   for (const std::string& r : opt_.reduce) {
     const auto eq = r.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == r.size())

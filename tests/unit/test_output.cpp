@@ -21,7 +21,7 @@ TEST(Output, StaticRunWritesOneRowWithTwelveDigits) {
   std::string header, row;
   std::getline(f, header);
   std::getline(f, row);
-  EXPECT_EQ(header, "t,tip.u1,tip.u2,tip.theta,root.u1,root.u2,root.theta");
+  EXPECT_EQ(header, "t,lambda,tip.u1,tip.u2,tip.theta,root.u1,root.u2,root.theta");  // statics: the load factor
   // At least 10 significant digits in every non-trivial number.
   std::smatch m;
   std::regex num("-?[0-9]\\.([0-9]+)e?");
