@@ -39,7 +39,20 @@ bool writeStatus(const std::string& dir, const std::string& status, const std::s
       t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings, wall, c.solverSeconds);
   body << "{\n  \"status\": " << jsonString(status) << ",\n  \"reason\": " << jsonString(reason) << ",\n"
        << "  \"scene\": " << jsonString(scene) << ",\n"
-       << buf << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
+       << buf;
+  // Path following: why the path ended, and the critical points met on it.
+  if (!c.pathStop.empty() || !c.criticalPoints.empty()) {
+    body << "  \"pathStop\": " << jsonString(c.pathStop) << ",\n  \"criticalPoints\": [";
+    for (std::size_t i = 0; i < c.criticalPoints.size(); ++i) {
+      const PathEvent& e = c.criticalPoints[i];
+      std::snprintf(buf, sizeof buf,
+                    "%s\n    {\"kind\": \"%s\", \"increment\": %d, \"lambda\": %.12g, \"path\": %.12g}", i ? "," : "",
+                    e.kind.c_str(), e.increment, e.lambda, e.path);
+      body << buf;
+    }
+    body << (c.criticalPoints.empty() ? "],\n" : "\n  ],\n");
+  }
+  body << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
   // Written whole to a temporary and renamed over run.json: a failed write (a full disk,
   // a directory in the way, the output directory removed) keeps the previous run.json.
   bool ok;

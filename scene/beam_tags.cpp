@@ -16,22 +16,22 @@ namespace {
 // elements needs about 10 GB in the solver).
 constexpr int kMaxElements = 10'000'000;
 
-std::vector<std::array<double, 2>> parseNodes(const Tag& t) {
+std::vector<std::array<double, 2>> parseNodes(const Tag& t, const std::string& attr = "nodes") {
   std::vector<std::array<double, 2>> pts;
-  std::istringstream is(t.str("nodes"));
+  std::istringstream is(t.str(attr));
   std::string item;
   while (std::getline(is, item, ';')) {
     std::istringstream it(item);
     std::string a, b, extra;
     if (!(it >> a)) continue;
-    if (!(it >> b) || (it >> extra)) t.fail("nodes", "write points as 'x y; x y; ...'");
+    if (!(it >> b) || (it >> extra)) t.fail(attr, "write points as 'x y; x y; ...'");
     try {
       pts.push_back({evaluate(a, t.params()), evaluate(b, t.params())});
     } catch (const InputError& e) {
-      t.fail("nodes", e.what());
+      t.fail(attr, e.what());
     }
   }
-  if (pts.size() < 2) t.fail("nodes", "needs at least two points");
+  if (pts.size() < 2) t.fail(attr, "needs at least two points");
   return pts;
 }
 
@@ -40,8 +40,24 @@ void beamTag(const Tag& t, SceneBuilder& b) {
   const BeamSection sec = readSection(t);
   std::vector<std::array<double, 2>> pts;
   if (t.has("nodes")) {
-    if (t.has("start") || t.has("end") || t.has("elements")) t.fail("nodes", "give either nodes or start/end/elements");
+    if (t.has("start") || t.has("end") || t.has("elements") || t.has("corners"))
+      t.fail("nodes", "give either nodes, corners/elements or start/end/elements");
     pts = parseNodes(t);
+  } else if (t.has("corners")) {
+    // A frame of straight members with rigid corners: `elements` per member.
+    if (t.has("start") || t.has("end") || t.has("sweep")) t.fail("corners", "give either corners or start/end");
+    const std::vector<std::array<double, 2>> c = parseNodes(t, "corners");
+    const int n = t.integer("elements", 1);
+    if (static_cast<double>(n) * (c.size() - 1) > kMaxElements)
+      t.fail("elements", "more than " + std::to_string(kMaxElements) + " elements");
+    b.countElements(t, static_cast<double>(n) * (c.size() - 1));
+    pts.push_back(c.front());
+    for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+      if (c[k] == c[k + 1])
+        t.fail("corners", "corners " + std::to_string(k + 1) + " and " + std::to_string(k + 2) + " coincide");
+      const auto m = BeamGE2D::mesh(c[k], c[k + 1], n, 0.0);
+      pts.insert(pts.end(), m.begin() + 1, m.end());
+    }
   } else {
     const auto s = t.vector("start", 2), e = t.vector("end", 2);
     const int n = t.integer("elements", 1);

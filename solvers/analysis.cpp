@@ -1,6 +1,8 @@
 #include "solvers/analysis.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace slidebeam {
 namespace {
@@ -29,6 +31,14 @@ class CounterRecord {
     c_.newtonIterations += st.newton.iterations;
     c_.jacobianUpdates += st.newton.jacobians;
   }
+  void add(const PathStats& st) {
+    c_.loadSteps += st.increments;
+    c_.newtonIterations += st.iterations;
+    c_.jacobianUpdates += st.jacobians;
+    c_.halvings += st.bisections;
+    c_.criticalPoints.insert(c_.criticalPoints.end(), st.events.begin(), st.events.end());
+    c_.pathStop = st.stopReason;
+  }
   void add(const IntegratorStats& st) {
     c_.steps += st.steps;
     c_.halvings += st.halvings;
@@ -45,13 +55,56 @@ class CounterRecord {
 bool StaticAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   StaticSolver solver(sys, opt_);
   CounterRecord<StaticSolver> record(solver, rc.counters);
-  return solver.solve(
+  bool wroteLast = false;
+  try {
+    return solver.solve(
+        s,
+        [&](const State& x, double factor) {
+          const auto w = Clock::now();
+          wroteLast = factor >= 1.0 - 1e-12 || out.options().allLoadSteps;
+          out.staticIncrement(x, factor >= 1.0 - 1e-12);
+          record.outputSeconds += seconds(w);
+          if (rc.progress) rc.progress(factor, x.t);
+        },
+        rc.stop);
+  } catch (const NumericalError&) {
+    // A failed statics keeps what it reached: the last converged increment (s holds it)
+    // is a row and a frame, so the output shows where it stopped.
+    if (!wroteLast && solver.stats().loadSteps > 0) out.staticIncrement(s, true);
+    throw;
+  }
+}
+
+bool PathFollowingAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
+  PathFollower pf(sys, opt_);
+  CounterRecord<PathFollower> record(pf, rc.counters);
+  // The path starts unloaded, at rest; the scene's initial rates are kept for a
+  // following dynamic run, as in statics.
+  const double l0 = s.loadFactor = 0.0;
+  const Eigen::VectorXd rates = s.zd;
+  sys.applyDriven(s);
+  s.zd.setZero();
+  s.zdd.setZero();
+  out.staticIncrement(s, true);
+  struct RestoreRates {
+    State& s;
+    const Eigen::VectorXd& r;
+    ~RestoreRates() { s.zd = r; }
+  } restore{s, rates};
+  auto fraction = [&](const State& x) {
+    double f = static_cast<double>(pf.stats().increments) / opt_.maxIncrements;
+    if (std::isfinite(opt_.lambdaMax) && opt_.lambdaMax > l0)
+      f = std::max(f, (x.loadFactor - l0) / (opt_.lambdaMax - l0));
+    if (std::isfinite(opt_.maxPathLength)) f = std::max(f, pf.stats().pathLength / opt_.maxPathLength);
+    return std::clamp(f, 0.0, 1.0);
+  };
+  return pf.run(
       s,
-      [&](const State& x, double factor) {
+      [&](const State& x) {
         const auto w = Clock::now();
-        out.staticIncrement(x, factor >= 1.0 - 1e-12);
+        out.staticIncrement(x, true);
         record.outputSeconds += seconds(w);
-        if (rc.progress) rc.progress(factor, x.t);
+        if (rc.progress) rc.progress(fraction(x), x.t);
       },
       rc.stop);
 }

@@ -8,6 +8,7 @@
 
 #include "core/system.h"
 #include "output/output.h"
+#include "solvers/path_following.h"
 #include "solvers/static_solver.h"
 #include "solvers/time_integrator.h"
 
@@ -17,7 +18,9 @@ namespace slidebeam {
 /// way whether an analysis completes or fails.
 struct RunCounters {
   long steps = 0, newtonIterations = 0, jacobianUpdates = 0, loadSteps = 0, halvings = 0;
-  double solverSeconds = 0;  ///< [s] wall time in the solvers, output excluded
+  double solverSeconds = 0;               ///< [s] wall time in the solvers, output excluded
+  std::vector<PathEvent> criticalPoints;  ///< limit and bifurcation points met by path following
+  std::string pathStop;                   ///< what ended a path-following analysis
 };
 
 /// What a running analysis reads and reports: the stop flag (set by a signal handler),
@@ -51,6 +54,21 @@ class StaticAnalysis final : public Analysis {
 
  private:
   StaticOptions opt_;
+};
+
+/// Static path following (PathFollower): displacement control or arc length. Its name
+/// is "static" (it is statics: the ordering rules and the lambda column apply); every
+/// converged increment is a row and a frame.
+class PathFollowingAnalysis final : public Analysis {
+ public:
+  explicit PathFollowingAnalysis(PathOptions opt) : opt_(std::move(opt)) {}
+  std::string name() const override { return "static"; }
+  bool run(System& sys, State& s, Output& out, RunControl& rc) override;
+  double endTime(double tStart) const override { return tStart; }
+  const PathOptions& options() const { return opt_; }
+
+ private:
+  PathOptions opt_;
 };
 
 /// Time integration to tEnd [s] (TimeIntegrator).
