@@ -108,9 +108,20 @@ void Output::step(const State& s) {
   if (due(s.t, t0_, vtkEvery_, frameCount_)) writeFrame(s);
 }
 
+void Output::pathIncrement(const State& s, int k) {
+  if (needEnergy_) energy_.start(sys_, s);
+  writeRow(s);
+  if (!vtk_) return;
+  if (!pathVtk_) pathVtk_ = std::make_unique<VtkSeriesWriter>(opt_.dir, opt_.stem + "_path");
+  Drawing d;
+  drawSystem(sys_, s.eval(), d);
+  pathVtk_->write(static_cast<double>(k), d);
+}
+
 void Output::finish(const State& s) {
   if (lastFrameT_ != s.t && s.z.allFinite()) writeFrame(s);
   if (vtk_) vtk_->flush();
+  if (pathVtk_) pathVtk_->flush();
 }
 
 }  // namespace slidebeam

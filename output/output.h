@@ -22,8 +22,8 @@ struct OutputOptions {
   double sensorEvery = 0;      ///< [s]; 0 writes every step
   double vtkEvery = -1;        ///< [s]; < 0: 20 frames per dynamic run; 0: every step
   bool vtk = true;
-  bool allLoadSteps = false;  ///< write every static load increment (same t)
-  bool keepTable = true;      ///< keep the rows in memory too (table())
+  bool allLoadSteps = false;      ///< write every static load increment (same t)
+  bool keepTable = true;          ///< keep the rows in memory too (table())
   bool loadFactorColumn = false;  ///< a column `lambda` (the state's load factor) after `t`
 };
 
@@ -37,6 +37,10 @@ class Output {
   /// A state the run reports as it is (the start of a dynamic run, the state an eigen
   /// analysis linearizes about): a row and a frame unless this time was just written.
   void referenceState(const State& s);
+  /// Converged increment k (0: the start) of a path-following statics: a row, and a
+  /// frame of the series `<stem>_path.pvd` whose time is k (ParaView then plays the
+  /// path; the load factor is in sensors.csv and in no time axis, since it turns back).
+  void pathIncrement(const State& s, int k);
   /// An accepted time step.
   void step(const State& s);
   /// Writes a last VTK frame if the last state was not written (interrupted runs too).
@@ -61,7 +65,7 @@ class Output {
   std::unique_ptr<CsvWriter> csv_;
   SensorTable table_;
   long rows_ = 0;
-  std::unique_ptr<VtkSeriesWriter> vtk_;
+  std::unique_ptr<VtkSeriesWriter> vtk_, pathVtk_;
   EnergyAccount energy_;
   bool needResidual_ = false, needEnergy_ = false;
   double lastRowT_ = -1e300, lastFrameT_ = -1e300, t0_ = 0, vtkEvery_ = 0;

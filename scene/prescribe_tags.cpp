@@ -72,7 +72,8 @@ void fixTag(const Tag& t, SceneBuilder& b) {
   if (offsets.size() != coords.size())
     t.fail("offsets", "give one offset per coordinate (" + std::to_string(coords.size()) + ")");
   const bool controlled = t.flag("controlled", false);
-  if (controlled && !t.has("offsets")) t.fail("controlled", "a controlled <fix> needs offsets (scaled by the load factor)");
+  if (controlled && !t.has("offsets"))
+    t.fail("controlled", "a controlled <fix> needs offsets (scaled by the load factor)");
   for (std::size_t i = 0; i < coords.size(); ++i) {
     const std::string& c = coords[i];
     const CoordId id = coordinateOf(t, b, "coordinates", c);

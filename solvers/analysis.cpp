@@ -85,7 +85,7 @@ bool PathFollowingAnalysis::run(System& sys, State& s, Output& out, RunControl& 
   sys.applyDriven(s);
   s.zd.setZero();
   s.zdd.setZero();
-  out.staticIncrement(s, true);
+  out.pathIncrement(s, 0);
   struct RestoreRates {
     State& s;
     const Eigen::VectorXd& r;
@@ -102,7 +102,7 @@ bool PathFollowingAnalysis::run(System& sys, State& s, Output& out, RunControl& 
       s,
       [&](const State& x) {
         const auto w = Clock::now();
-        out.staticIncrement(x, true);
+        out.pathIncrement(x, pf.stats().increments);
         record.outputSeconds += seconds(w);
         if (rc.progress) rc.progress(fraction(x), x.t);
       },

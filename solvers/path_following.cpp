@@ -26,7 +26,7 @@ double parabolaPeak(const double s[3], const double l[3]) {
 }  // namespace
 
 // One increment: the corrector iterations on (x, λ) with one extra equation, which the
-// rule turns into δλ from the two solves δr = −K⁻¹r and δf = −K⁻¹ ∂r/∂λ (theory (T-52)).
+// rule turns into δλ from the two solves δr = −K⁻¹r and δf = −K⁻¹ ∂r/∂λ (theory (T-50)–(T-52)).
 class PathFollower::Increment {
  public:
   using Rule = std::function<bool(const Vec& dr, const Vec& df, double& dl)>;

@@ -34,7 +34,7 @@ struct PathOptions {
   /// the controlled value (displacement control) [unit of λ or of the probe].
   double firstStep = 0.01;
   double minStepRatio = 1e-6, maxStepRatio = 10;  ///< bounds of the step relative to the first
-  int desiredIterations = 5;                       ///< the step grows or shrinks by √(desired/used), in [1/2, 2]
+  int desiredIterations = 5;                      ///< the step grows or shrinks by √(desired/used), in [1/2, 2]
   int maxIncrements = 1000;
   double lambdaMax = std::numeric_limits<double>::infinity();  ///< stop at this λ (reached exactly)
   double lambdaMin = -std::numeric_limits<double>::infinity();

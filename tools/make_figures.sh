@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the figures of docs/validation.md from the shipped models and tools.
 # Usage: tools/make_figures.sh [BUILD_DIR]   (needs python3-matplotlib; pvbatch + xvfb for renders)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-B=${1:-build}
-O=$(mktemp -d)
-F=docs/figures
-mkdir -p "$F"
+source "$(dirname "$0")/figure_setup.sh"
 run() { "$B/slidebeam" run "$@" --quiet; }
 plot() { /usr/bin/python3 tools/plot.py "$@" > /dev/null; }
 # xvfb-run -a occasionally loses the race for a display: try twice.

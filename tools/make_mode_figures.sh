@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the figures of docs/validation.md "Linearized analysis" (issue 10).
 # Usage: tools/make_mode_figures.sh [BUILD_DIR]   (python3-matplotlib; pvbatch + xvfb for the render)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-B=${1:-build}
-O=$(mktemp -d)
-F=docs/figures
-mkdir -p "$F"
+source "$(dirname "$0")/figure_setup.sh"
 
 # Campbell diagram of the pinned-pinned travelling beam against the Galerkin reference.
 "$B/slidebeam" study models/benchmarks/travelling_beam_modes.xml --vary v=0:8:0.1 --set n=64 --set modes=5 \

@@ -112,7 +112,9 @@ struct Turning {
 Turning turningPoints(const std::vector<Point>& p) {
   Turning t;
   auto vertex = [](double a, double b, double c) { return 0.5 * (a - c) / (a - 2 * b + c); };  // offset in samples
-  auto at = [](double a, double b, double c, double s) { return b + 0.5 * s * (c - a) + 0.5 * s * s * (a - 2 * b + c); };
+  auto at = [](double a, double b, double c, double s) {
+    return b + 0.5 * s * (c - a) + 0.5 * s * s * (a - 2 * b + c);
+  };
   for (std::size_t i = 1; i + 1 < p.size(); ++i) {
     const Point &a = p[i - 1], &b = p[i], &c = p[i + 1];
     if ((b.P - a.P) * (c.P - b.P) < 0) {
@@ -147,17 +149,19 @@ TEST(LeeFrame, LimitLoadsAndSnapBackConvergeToTheShootingReference) {
   const Turning rt = turningPoints(ref);
   ASSERT_EQ(rt.limits.size(), 2u) << "a maximum and a minimum of the load";
   ASSERT_GE(rt.snaps.size(), 1u) << "the vertical displacement turns back";
-  std::printf("[table] Lee frame reference: P_max %.3f at u1 %.3f u2 %.3f; P_min %.3f at u1 %.3f u2 %.3f; "
-              "snap-back at P %.3f u1 %.3f u2 %.3f\n",
-              rt.limits[0].P, rt.limits[0].u1, rt.limits[0].u2, rt.limits[1].P, rt.limits[1].u1, rt.limits[1].u2,
-              rt.snaps[0].P, rt.snaps[0].u1, rt.snaps[0].u2);
+  std::printf(
+      "[table] Lee frame reference: P_max %.3f at u1 %.3f u2 %.3f; P_min %.3f at u1 %.3f u2 %.3f; "
+      "snap-back at P %.3f u1 %.3f u2 %.3f\n",
+      rt.limits[0].P, rt.limits[0].u1, rt.limits[0].u2, rt.limits[1].P, rt.limits[1].u1, rt.limits[1].u2, rt.snaps[0].P,
+      rt.snaps[0].u1, rt.snaps[0].u2);
   std::vector<std::array<double, 4>> err;  // P_max, P_min, snap-back u2, snap-back P (relative to P_max)
   for (int n : {10, 20, 40}) {
     const Turning t = turningPoints(modelPath(n, 20));  // small steps: the turning points are sampled finely
     ASSERT_EQ(t.limits.size(), 2u) << "n " << n;
     ASSERT_GE(t.snaps.size(), 1u) << "n " << n;
     err.push_back({std::abs(t.limits[0].P / rt.limits[0].P - 1), std::abs(t.limits[1].P / rt.limits[1].P - 1),
-                   std::abs(t.snaps[0].u2 / rt.snaps[0].u2 - 1), std::abs(t.snaps[0].P - rt.snaps[0].P) / rt.limits[0].P});
+                   std::abs(t.snaps[0].u2 / rt.snaps[0].u2 - 1),
+                   std::abs(t.snaps[0].P - rt.snaps[0].P) / rt.limits[0].P});
     std::printf("[table] Lee frame n=%d per member: P_max %.3f (%.1e), P_min %.3f (%.1e), snap-back u2 %.3f (%.1e)\n",
                 n, t.limits[0].P, err.back()[0], t.limits[1].P, err.back()[1], t.snaps[0].u2, err.back()[2]);
   }
@@ -178,7 +182,8 @@ TEST(LeeFrame, WholePathFollowsTheReference) {
   for (const Point& p : fe) {
     double best = 1e300;
     for (std::size_t i = 0; i + 1 < ref.size(); ++i) {
-      const Eigen::Vector3d a(ref[i].u1, ref[i].u2, ref[i].P / scale), b(ref[i + 1].u1, ref[i + 1].u2, ref[i + 1].P / scale);
+      const Eigen::Vector3d a(ref[i].u1, ref[i].u2, ref[i].P / scale),
+          b(ref[i + 1].u1, ref[i + 1].u2, ref[i + 1].P / scale);
       const Eigen::Vector3d x(p.u1, p.u2, p.P / scale);
       const double s = std::clamp((x - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
       best = std::min(best, (x - a - s * (b - a)).norm());

@@ -35,7 +35,8 @@ test::Csv runText(const std::string& xml, const Overrides& o = {}) {
 double lambdaAt(const test::Csv& c, const std::string& col, double v) {
   const auto x = c.col(col), l = c.col("lambda");
   for (std::size_t i = 0; i + 1 < x.size(); ++i)
-    if ((x[i] - v) * (x[i + 1] - v) <= 0 && x[i] != x[i + 1]) return l[i] + (v - x[i]) / (x[i + 1] - x[i]) * (l[i + 1] - l[i]);
+    if ((x[i] - v) * (x[i + 1] - v) <= 0 && x[i] != x[i + 1])
+      return l[i] + (v - x[i]) / (x[i + 1] - x[i]) * (l[i + 1] - l[i]);
   ADD_FAILURE() << col << " never reaches " << v;
   return 0;
 }
@@ -43,7 +44,8 @@ double lambdaAt(const test::Csv& c, const std::string& col, double v) {
 TEST(PathFollowing, DisplacementControlAndArcLengthTraceTheSamePath) {
   // Lee's frame by the vertical displacement of the load point through the limit load
   // (at u2 = -48.8), up to just before its snap-back (at -61), where it cannot go on.
-  const auto arc = test::runModel("models/benchmarks/lee_frame.xml", {{"n", "10"}, {"step", "20"}, {"increments", "5000"}});
+  const auto arc =
+      test::runModel("models/benchmarks/lee_frame.xml", {{"n", "10"}, {"step", "20"}, {"increments", "5000"}});
   const auto disp = runText(withStatic("models/benchmarks/lee_frame.xml",
                                        "<static control=\"displacement\" controlSensor=\"load_point.u2\" step=\"-0.5\" "
                                        "stopSensor=\"load_point.u2\" stopValue=\"-60\" maxIncrements=\"1000\"/>"),
@@ -57,7 +59,8 @@ TEST(PathFollowing, DisplacementControlAndArcLengthTraceTheSamePath) {
     const double a = lambdaAt(arc, "load_point.u2", u2), d = lambdaAt(disp, "load_point.u2", u2);
     worst = std::max(worst, std::abs(a - d));
   }
-  std::printf("[table] Lee frame n=10: max |lambda_arc - lambda_disp| at 6 values of u2: %.3e (of P_max 18790)\n", worst);
+  std::printf("[table] Lee frame n=10: max |lambda_arc - lambda_disp| at 6 values of u2: %.3e (of P_max 18790)\n",
+              worst);
   // Both are exact equilibria; the difference is the linear interpolation between the
   // increments of the coarser arc-length path.
   EXPECT_LT(worst, 0.01 * 18790);
@@ -71,17 +74,18 @@ TEST(PathFollowing, AllControlsAgreeWithLoadControlWithoutLimitPoints) {
     Overrides o;
     const char* probe;
   };
-  for (const Case& c : {Case{"models/benchmarks/cantilever_tip_load.xml", {{"k", "3"}, {"n", "16"}}, "tip.u2"},
-                        Case{"models/benchmarks/cantilever_end_moment.xml", {{"m", "0.5"}, {"n", "16"}}, "tip.theta"},
-                        Case{"models/paper/sliding_spaghetti_static.xml", {{"n_in", "10"}, {"n_out", "50"}}, "tip.u2"}}) {
+  for (const Case& c :
+       {Case{"models/benchmarks/cantilever_tip_load.xml", {{"k", "3"}, {"n", "16"}}, "tip.u2"},
+        Case{"models/benchmarks/cantilever_end_moment.xml", {{"m", "0.5"}, {"n", "16"}}, "tip.theta"},
+        Case{"models/paper/sliding_spaghetti_static.xml", {{"n_in", "10"}, {"n_out", "50"}}, "tip.u2"}}) {
     const auto load = test::runModel(c.model, c.o);
     const double target = load.col(c.probe).back();
     const auto arc = runText(withStatic(c.model, "<static control=\"arcLength\" step=\"0.1\" lambdaMax=\"1\"/>"), c.o);
-    const auto disp = runText(withStatic(c.model, std::string("<static control=\"displacement\" controlSensor=\"") +
-                                                      c.probe + "\" step=\"" + test::formatNumber(target / 10) +
-                                                      "\" stopSensor=\"" + c.probe + "\" stopValue=\"" +
-                                                      test::formatNumber(target) + "\" maxIncrements=\"100\"/>"),
-                              c.o);
+    const auto disp =
+        runText(withStatic(c.model, std::string("<static control=\"displacement\" controlSensor=\"") + c.probe +
+                                        "\" step=\"" + test::formatNumber(target / 10) + "\" stopSensor=\"" + c.probe +
+                                        "\" stopValue=\"" + test::formatNumber(target) + "\" maxIncrements=\"100\"/>"),
+                c.o);
     EXPECT_NEAR(arc.col("lambda").back(), 1.0, 1e-12) << c.model << ": lambdaMax is reached exactly";
     EXPECT_NEAR(disp.col("lambda").back(), 1.0, 1e-7) << c.model;
     for (const auto& col : load.header) {
