@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -128,6 +129,28 @@ TEST(PathFollowing, StaticsThatCannotContinueKeepsItsIncrements) {
   EXPECT_GT(c.col("lambda").back() * 30000, 17000.0) << "close to the limit load";
   EXPECT_LT(c.col("lambda").back() * 30000, 18800.0);
   EXPECT_EQ(r.runJson.find("\"loadSteps\": 0,"), std::string::npos) << r.runJson;
+}
+
+// The deep circular arch of DaDeppo & Schmidt (1975): its first limit load from run.json
+// converges at second order to the inextensible reference P_cr R²/EI = 8.97.
+TEST(PathFollowing, DeepArchLimitLoadConvergesToDaDeppoSchmidt) {
+  std::vector<double> limit;
+  for (int n : {40, 80, 160}) {
+    const auto r = test::runCli(test::sourcePath("models/benchmarks/deep_arch.xml"), "--set n=" + std::to_string(n));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto at = r.runJson.find("\"kind\": \"limit\"");
+    ASSERT_NE(at, std::string::npos) << r.runJson;
+    const auto l = r.runJson.find("\"lambda\": ", at);
+    limit.push_back(std::stod(r.runJson.substr(l + 10)));
+  }
+  const double order = std::log2((limit[0] - limit[1]) / (limit[1] - limit[2]));
+  const double extrapolated = limit[2] - (limit[1] - limit[2]) / 3;
+  std::printf(
+      "[table] deep arch limit load n=40,80,160: %.3f %.3f %.3f, order %.2f, extrapolated %.3f (reference 897)\n",
+      limit[0], limit[1], limit[2], order, extrapolated);
+  EXPECT_NEAR(order, 2.0, 0.2);
+  // The reference has three digits: 8.97 ± 0.005, i.e. ±0.06 %.
+  EXPECT_NEAR(extrapolated, 897.0, 0.5);
 }
 
 }  // namespace
