@@ -131,6 +131,25 @@ TEST(PathFollowing, StaticsThatCannotContinueKeepsItsIncrements) {
   EXPECT_EQ(r.runJson.find("\"loadSteps\": 0,"), std::string::npos) << r.runJson;
 }
 
+TEST(PathFollowing, APathThatCannotConvergeFailsWithItsStartWritten) {
+  // A tolerance below round-off: no increment converges, down to the smallest step.
+  const auto r = test::runCli(
+      test::writeScene(withStatic("models/benchmarks/lee_frame.xml",
+                                  "<static control=\"arcLength\" step=\"200\" tol=\"1e-18\" atol=\"1e-18\" "
+                                  "minStep=\"0.1\" maxIncrements=\"10\"/>"),
+                       "lee_tol.xml"),
+      "--set n=10");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("path following: an increment did not converge"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("after 0 increments"), std::string::npos) << r.err;
+  EXPECT_NE(r.runJson.find("\"failed\""), std::string::npos);
+  const auto c = test::readCsv(r.dir + "/sensors.csv");
+  ASSERT_EQ(c.size(), 1u) << "the unloaded start";
+  EXPECT_EQ(c.col("lambda")[0], 0.0);
+  EXPECT_NE(r.runJson.find("\"stepHalvings\": 4"), std::string::npos)
+      << "bisections down to 0.1 of the first step: " << r.runJson;
+}
+
 // The deep circular arch of DaDeppo & Schmidt (1975): its first limit load from run.json
 // converges at second order to the inextensible reference P_cr R²/EI = 8.97.
 TEST(PathFollowing, DeepArchLimitLoadConvergesToDaDeppoSchmidt) {
