@@ -9,11 +9,15 @@ namespace slidebeam {
 
 NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind) : opt_(opt), linear_(makeLinearSolver(kind)) {}
 
-double NewtonSolver::norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const {
+double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) {
   double m = 0, poison = 0;  // 0·x is NaN for NaN and ±Inf: any non-finite entry shows
-  for (int i = 0; i < nq; ++i) m = std::max(m, std::abs(dx[i]) / (opt_.atol + opt_.rtol * std::abs(x[i])));
+  for (int i = 0; i < nq; ++i) m = std::max(m, std::abs(dx[i]) / (o.atol + o.rtol * std::abs(x[i])));
   for (int i = 0; i < dx.size(); ++i) poison += 0.0 * dx[i];
   return poison == 0.0 ? m : std::numeric_limits<double>::quiet_NaN();
+}
+
+double NewtonSolver::norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const {
+  return incrementNorm(opt_, dx, x, nq);
 }
 
 void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {

@@ -43,6 +43,10 @@ struct NewtonOptions {
   bool trustPreviousRate = true;
 };
 
+/// The weighted increment norm (T-35) over the first nq (coordinate) entries; NaN when
+/// any entry of dx is not finite.
+double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq);
+
 struct NewtonStats {
   long iterations = 0, jacobians = 0, residuals = 0;
 };

@@ -112,9 +112,9 @@ class PathFollower::Increment {
       dx += d;
       dl += ddl;
       ++pf_.stats_.iterations;
-      double norm = 0;  // (T-35) on the coordinates, and λ
-      for (int i = 0; i < nq_; ++i) norm = std::max(norm, std::abs(d[i]) / (o.atol + o.rtol * std::abs(xn[i] + dx[i])));
-      norm = std::max(norm, std::abs(ddl) / (o.atol + o.rtol * std::abs(ln + dl)));
+      // (T-35) on the coordinates, and λ.
+      const double norm =
+          std::max(incrementNorm(o, d, xn + dx, nq_), std::abs(ddl) / (o.atol + o.rtol * std::abs(ln + dl)));
       if (norm <= 1.0) {
         s_.z.head(nu_) = xn + dx;
         setLambda(ln + dl);
@@ -156,9 +156,9 @@ bool PathFollower::run(State& s, const std::function<void(const State&)>& accept
   double prevDl = 0;
   double step = std::abs(opt_.firstStep);  // Δs (arc length) or |Δp| (displacement control)
   double minStep = 0, maxStep = 0;
-  double probeDir = opt_.firstStep > 0 ? 1.0 : -1.0;  // displacement control: the probe's direction
-  bool first = true;
   const double dir0 = opt_.firstStep > 0 ? 1.0 : -1.0;
+  double probeDir = dir0;  // displacement control: the direction the probe moves in
+  bool first = true;
   double pathS[3] = {0, 0, 0}, pathL[3] = {s.loadFactor, s.loadFactor, s.loadFactor};
   int detSign = 0;
   bool pendingSignChange = false;
@@ -190,10 +190,13 @@ bool PathFollower::run(State& s, const std::function<void(const State&)>& accept
     double dl = 0;
     int iterations = 0;
     bool ok = false;
+    // The increment's start, for the controlled value and the stop probe.
     const double p0 = opt_.control ? opt_.control.value(s) : 0.0;
-    double sign = dir0;
-    if (!first) sign = (dotq(t, prevDx, nq) + psi2 * prevDl) >= 0 ? 1.0 : -1.0;
-    if (!arc && !(std::abs(inc.probeDerivative(opt_.control, t)) > 0))
+    const double stop0 = opt_.stopProbe ? opt_.stopProbe.value(s) : 0.0;
+    const double l0 = s.loadFactor;
+    const double sign = first ? dir0 : (dotq(t, prevDx, nq) + psi2 * prevDl >= 0 ? 1.0 : -1.0);
+    const double dp = arc ? 0.0 : inc.probeDerivative(opt_.control, t);
+    if (!arc && !(std::abs(dp) > 0))
       fail("the controlled value " + opt_.control.name + " does not respond to the load");
     while (!ok) {
       if (arc) {
@@ -220,7 +223,6 @@ bool PathFollower::run(State& s, const std::function<void(const State&)>& accept
         // Displacement control: the probe advances by ±step (the direction in which it
         // moved before, or the sign of firstStep).
         const double target = p0 + probeDir * step;
-        const double dp = inc.probeDerivative(opt_.control, t);
         dl = (target - p0) / dp;
         dx = dl * t;
         ok = inc.correct(
@@ -245,7 +247,6 @@ bool PathFollower::run(State& s, const std::function<void(const State&)>& accept
     const double length = std::sqrt(dotq(dx, dx, nq) + psi2 * dl * dl);
     stats_.pathLength += length;
     stats_.lambda = s.loadFactor;
-    // Critical points: λ turning back (limit), det K changing sign without it (bifurcation).
     pathS[0] = pathS[1], pathS[1] = pathS[2], pathS[2] = stats_.pathLength;
     pathL[0] = pathL[1], pathL[1] = pathL[2], pathL[2] = s.loadFactor;
     // Critical points (theory §T-13.3): λ turning back is a limit point; det K changing
@@ -265,17 +266,12 @@ bool PathFollower::run(State& s, const std::function<void(const State&)>& accept
       detSign = sgn;
     }
     // Stop criteria met during this increment: land on them exactly.
-    auto landOn = [&](const std::function<double(const State&)>& g, const char* reason, bool loadTarget,
-                      double target) {
+    // g0 and g1: the stop quantity at the increment's start and end.
+    auto landOn = [&](double g0, double g1, const char* reason, bool loadTarget, double target) {
       // Back along this increment by the secant, then a corrector at the target.
       const Vec x1 = s.z.head(sys_.nUnknowns());
       const double l1 = s.loadFactor;
-      s.z.head(sys_.nUnknowns()) = x1 - dx;
-      inc.setLambda(l1 - dl);
-      const double g0 = g(s);
-      s.z.head(sys_.nUnknowns()) = x1;
-      inc.setLambda(l1);
-      const double frac = (target - g0) / (g(s) - g0);
+      const double frac = (target - g0) / (g1 - g0);
       s.z.head(sys_.nUnknowns()) = x1 - dx;
       inc.setLambda(l1 - dl);
       Vec dx2 = frac * dx;
@@ -302,21 +298,16 @@ bool PathFollower::run(State& s, const std::function<void(const State&)>& accept
       stats_.stopReason = reason;
     };
     bool done = false;
-    if (s.loadFactor >= opt_.lambdaMax && pathL[1] < opt_.lambdaMax) {
-      landOn([](const State& x) { return x.loadFactor; }, "lambdaMax reached", true, opt_.lambdaMax);
+    if (s.loadFactor >= opt_.lambdaMax && l0 < opt_.lambdaMax) {
+      landOn(l0, s.loadFactor, "lambdaMax reached", true, opt_.lambdaMax);
       done = true;
-    } else if (s.loadFactor <= opt_.lambdaMin && pathL[1] > opt_.lambdaMin) {
-      landOn([](const State& x) { return x.loadFactor; }, "lambdaMin reached", true, opt_.lambdaMin);
+    } else if (s.loadFactor <= opt_.lambdaMin && l0 > opt_.lambdaMin) {
+      landOn(l0, s.loadFactor, "lambdaMin reached", true, opt_.lambdaMin);
       done = true;
     } else if (opt_.stopProbe) {
       const double v = opt_.stopProbe.value(s);
-      s.z.head(sys_.nUnknowns()) -= dx;
-      inc.setLambda(s.loadFactor - dl);
-      const double v0 = opt_.stopProbe.value(s);
-      s.z.head(sys_.nUnknowns()) += dx;
-      inc.setLambda(s.loadFactor + dl);
-      if ((v0 - opt_.stopValue) * (v - opt_.stopValue) <= 0 && v != v0) {
-        landOn(opt_.stopProbe.value, "stop value reached", false, opt_.stopValue);
+      if ((stop0 - opt_.stopValue) * (v - opt_.stopValue) <= 0 && v != stop0) {
+        landOn(stop0, v, "stop value reached", false, opt_.stopValue);
         done = true;
       }
     }
