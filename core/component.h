@@ -46,6 +46,11 @@ class Component : public CoordinateOwner {
   virtual void bind(const DofMap& dofs, SparseAssembler& pattern) = 0;
   /// r += this component's residual.
   virtual void addResidual(const Eval& e, double* r) const = 0;
+  /// scale += |each term of this component's residual| (per element for a mesh, so that
+  /// internal forces that cancel at a node still count): the force each equation
+  /// balances (System::residualScale). Returns false when the component does not split
+  /// its residual; the system then takes |its whole contribution|.
+  virtual bool addResidualScale(const Eval&, double* scale) const { return false; }
   /// J += this component's contribution to the iteration matrix.
   virtual void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const = 0;
 

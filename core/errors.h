@@ -32,10 +32,21 @@ class InputError : public Error {
     e.located_ = true;
     return e;
   }
+  /// An error raised by the model component `component` (its name) while the system
+  /// was being built or started, before any location was known: Model::located() gives
+  /// it the file and line of the scene element that made the component.
+  static InputError inComponent(const std::string& component, const std::string& what) {
+    InputError e(what);
+    e.component_ = component;
+    return e;
+  }
   bool located() const { return located_; }
+  /// The component that raised it, or "".
+  const std::string& component() const { return component_; }
 
  private:
   bool located_ = false;
+  std::string component_;
 };
 
 /// Failure of the numerical solution (Newton, singular matrix, NaN, collapsed domain).

@@ -11,21 +11,32 @@ namespace slidebeam {
 namespace {
 
 // Conveniences for time functions (documented in docs/scene-format.md).
+// Arguments are checked at every evaluation, so a wrong one surfaces when the expression
+// is compiled (it is evaluated once then), not when a run reaches it.
 double clamp01(double s) { return std::min(1.0, std::max(0.0, s)); }
 double stepFn(double t, double t0) { return t >= t0 ? 1.0 : 0.0; }
-double rampFn(double t, double t0, double t1) { return clamp01((t - t0) / (t1 - t0)); }
+double rampArgument(const char* name, double t, double t0, double t1) {
+  if (!(t1 > t0))
+    throw mu::ParserError(std::string(name) + "(t, t0, t1) needs t1 > t0 (got t0 = " + exactNumber(t0) +
+                          ", t1 = " + exactNumber(t1) + "; use step(t, t0) for a jump)");
+  return clamp01((t - t0) / (t1 - t0));
+}
+double rampFn(double t, double t0, double t1) { return rampArgument("ramp", t, t0, t1); }
 double cosrampFn(double t, double t0, double t1) {
-  return 0.5 * (1.0 - std::cos(M_PI * clamp01((t - t0) / (t1 - t0))));
+  return 0.5 * (1.0 - std::cos(M_PI * rampArgument("cosramp", t, t0, t1)));
 }
 // piecewise(t, t0, v0, t1, v1, ...): linear interpolation, constant outside.
 double piecewiseFn(const double* a, int n) {
   if (n < 3 || n % 2 == 0) throw mu::ParserError("piecewise(t, t0, v0, t1, v1, ...) needs an odd count >= 3");
   const double t = a[0];
   const int pts = (n - 1) / 2;
+  for (int i = 1; i < pts; ++i)  // all of them, whatever t is
+    if (!(a[2 * i + 1] >= a[2 * i - 1]))
+      throw mu::ParserError("piecewise: the times must not decrease (time " + std::to_string(i + 1) + " is " +
+                            exactNumber(a[2 * i + 1]) + ", after " + exactNumber(a[2 * i - 1]) + ")");
   if (t <= a[1]) return a[2];
   for (int i = 1; i < pts; ++i) {
     const double ta = a[2 * i - 1], tb = a[2 * i + 1];
-    if (tb < ta) throw mu::ParserError("piecewise: times must increase");
     if (t <= tb) return a[2 * i] + (a[2 * i + 2] - a[2 * i]) * (t - ta) / (tb - ta);
   }
   return a[2 * pts];
@@ -144,6 +155,16 @@ double Expression::operator()(const std::vector<double>& values) const {
   return v;
 }
 
+bool Expression::finiteAt(double v, double& r) const {
+  if (!vars_.empty()) vars_[0] = v;
+  try {
+    r = parser_->Eval();
+  } catch (mu::ParserError&) {
+    return false;
+  }
+  return std::isfinite(r);
+}
+
 double Expression::at(double v) const {
   if (!vars_.empty()) vars_[0] = v;
   double r;
@@ -155,7 +176,7 @@ double Expression::at(double v) const {
   // A value of the variable where the function is not defined: the expression itself
   // was checked when it was read, so this is a failure of the run at that value.
   if (!std::isfinite(r))
-    throw NumericalError("expression '" + shortText(text_) + "' is not finite at " + std::to_string(v));
+    throw NumericalError("expression '" + shortText(text_) + "' is not finite at " + exactNumber(v));
   return r;
 }
 

@@ -39,8 +39,11 @@ class Expression {
   /// Evaluates with the variables set to `values` (same order as in the constructor).
   /// Throws InputError if the result is not finite.
   double operator()(const std::vector<double>& values = {}) const;
-  /// Fast path for one variable (ignored by expressions without variables).
+  /// Fast path for one variable (ignored by expressions without variables). Throws
+  /// NumericalError where the value is not finite.
   double at(double v) const;
+  /// The same without throwing: false where the expression is not defined (not finite).
+  bool finiteAt(double v, double& r) const;
   const std::string& text() const { return text_; }
   /// True when the text references variable number `i`.
   bool uses(std::size_t i) const { return uses_.at(i); }

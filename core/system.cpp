@@ -3,6 +3,22 @@
 #include "core/errors.h"
 
 namespace slidebeam {
+namespace {
+
+// Runs one component's set-up step; an input error it raises without a location is
+// tagged with the component's name, so that the scene layer can give it the line of
+// the element that made the component (errors must never lose their line).
+template <class F>
+void asComponent(const Component& c, F&& step) {
+  try {
+    step();
+  } catch (const InputError& e) {
+    if (e.located() || !e.component().empty()) throw;
+    throw InputError::inComponent(c.name(), e.what());
+  }
+}
+
+}  // namespace
 
 void System::addComponent(std::unique_ptr<Component> c) {
   require(!finalized(), "System::add after finalize()");
@@ -19,10 +35,10 @@ Component* System::find(const std::string& name) const {
 }
 
 void System::finalize() {
-  for (auto& c : components_) c->prepare(dofs_);
+  for (auto& c : components_) asComponent(*c, [&] { c->prepare(dofs_); });
   dofs_.finalize();
   assembler_ = SparseAssembler(dofs_.nUnknowns());
-  for (auto& c : components_) c->bind(dofs_, assembler_);
+  for (auto& c : components_) asComponent(*c, [&] { c->bind(dofs_, assembler_); });
   assembler_.finalize();
 }
 
@@ -30,10 +46,10 @@ State System::makeState(double t, bool check) const {
   require(finalized(), "System::makeState before finalize()");
   State s(size());
   s.t = t;
-  for (const auto& c : components_) c->initialize(s);
+  for (const auto& c : components_) asComponent(*c, [&] { c->initialize(s); });
   applyDriven(s);
   if (check)
-    for (const auto& c : components_) c->checkInitial(s.eval());
+    for (const auto& c : components_) asComponent(*c, [&] { c->checkInitial(s.eval()); });
   return s;
 }
 
@@ -55,6 +71,17 @@ void System::residual(const Eval& e, Eigen::VectorXd& r) const {
 void System::channelResiduals(const Eval& e, std::array<Eigen::VectorXd, 4>& r) const {
   for (auto& v : r) v.setZero(size());
   for (const auto& c : components_) c->addResidual(e, r[static_cast<int>(c->workChannel())].data());
+}
+
+void System::residualScale(const Eval& e, Eigen::VectorXd& scale) const {
+  scale.setZero(size());
+  Eigen::VectorXd part(size());
+  for (const auto& c : components_) {
+    if (c->addResidualScale(e, scale.data())) continue;
+    part.setZero();
+    c->addResidual(e, part.data());
+    scale += part.cwiseAbs();
+  }
 }
 
 void System::jacobian(const Eval& e, const JacobianCoefficients& c) {

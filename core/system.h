@@ -55,6 +55,10 @@ class System {
   /// Residuals of the components of each work channel (indexed by WorkChannel), in one
   /// pass; their sum is residual().
   void channelResiduals(const Eval& e, std::array<Eigen::VectorXd, 4>& r) const;
+  /// Per equation, Σ over components of |its contribution to the residual|: the force
+  /// an equation balances, the scale against which its residual is small or not (one
+  /// residual evaluation per component; for checks, not for every iteration).
+  void residualScale(const Eval& e, Eigen::VectorXd& scale) const;
   /// Assembles the iteration matrix into matrix() (pattern fixed at finalize()).
   void jacobian(const Eval& e, const JacobianCoefficients& c);
   const CscMatrix& matrix() const { return assembler_.matrix(); }

@@ -1,5 +1,6 @@
 #include "core/time_function.h"
 
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -12,7 +13,23 @@ ExpressionFunction::ExpressionFunction(const std::string& position, const Parame
     : p_(position, params, {"t"}) {
   if (!velocity.empty()) v_ = std::make_unique<Expression>(velocity, params, std::vector<std::string>{"t"});
   if (!acceleration.empty()) a_ = std::make_unique<Expression>(acceleration, params, std::vector<std::string>{"t"});
+  // Derivatives of a value that does not change would be ignored (the rates of a
+  // constant are zero): a contradiction the user must resolve.
+  if ((v_ || a_) && !p_.uses(0))
+    throw InputError("'" + shortText(position) + "' does not depend on t, so its " +
+                     (v_ ? "velocity" : "acceleration") + " cannot be given (it is zero)");
 }
+
+namespace {
+
+// First and second derivative at s0 from f(s0 + k·d), k = 0..4 (one-sided 5-point
+// stencils; orders h⁴ and h³).
+std::array<double, 2> oneSided(const double* f, double d) {
+  return {(-25 * f[0] + 48 * f[1] - 36 * f[2] + 16 * f[3] - 3 * f[4]) / (12 * d),
+          (35 * f[0] - 104 * f[1] + 114 * f[2] - 56 * f[3] + 11 * f[4]) / (12 * d * d)};
+}
+
+}  // namespace
 
 TimeValue ExpressionFunction::eval(double t) const {
   TimeValue r;
@@ -24,10 +41,37 @@ TimeValue ExpressionFunction::eval(double t) const {
     return r;
   }
   const double h = 1e-3 * std::max(1.0, std::abs(t));
-  const double fm2 = p_.at(t - 2 * h), fm1 = p_.at(t - h), fp1 = p_.at(t + h), fp2 = p_.at(t + 2 * h);
-  r.v = v_ ? v_->at(t) : (fm2 - 8 * fm1 + 8 * fp1 - fp2) / (12 * h);
-  r.a = a_ ? a_->at(t) : (-fm2 + 16 * fm1 - 30 * r.p + 16 * fp1 - fp2) / (12 * h * h);
-  return r;
+  double fm2, fm1, fp1, fp2;
+  if (p_.finiteAt(t - 2 * h, fm2) && p_.finiteAt(t - h, fm1) && p_.finiteAt(t + h, fp1) &&
+      p_.finiteAt(t + 2 * h, fp2)) {
+    r.v = v_ ? v_->at(t) : (fm2 - 8 * fm1 + 8 * fp1 - fp2) / (12 * h);
+    r.a = a_ ? a_->at(t) : (-fm2 + 16 * fm1 - 30 * r.p + 16 * fp1 - fp2) / (12 * h * h);
+    return r;
+  }
+  // t lies within 2h of the end of the function's domain (sqrt(t) at t = 0): differences
+  // on the side where it is defined, trusted only when halving the step confirms them
+  // (they do not settle where a derivative is unbounded, as sqrt's rate at 0).
+  for (const double side : {1.0, -1.0}) {
+    double f[9];
+    f[0] = r.p;
+    bool defined = true;
+    for (int k = 1; k < 9 && defined; ++k) defined = p_.finiteAt(t + side * k * h / 2, f[k]);
+    if (!defined) continue;
+    const double coarse[5] = {f[0], f[2], f[4], f[6], f[8]};
+    const auto dh = oneSided(coarse, side * h), dh2 = oneSided(f, side * h / 2);
+    const bool settles = std::abs(dh[0] - dh2[0]) <= 1e-3 * std::abs(dh2[0]) + 1e-9 &&
+                         std::abs(dh[1] - dh2[1]) <= 1e-3 * std::abs(dh2[1]) + 1e-9;
+    if (!settles)
+      throw NumericalError("'" + shortText(p_.text()) + "' is not defined " + (side > 0 ? "before" : "after") +
+                           " t = " + exactNumber(t) + " and its rate or acceleration there is not bounded (one-sided " +
+                           "differences do not settle); give velocity and acceleration explicitly, or a motion " +
+                           "with bounded derivatives");
+    r.v = v_ ? v_->at(t) : dh2[0];
+    r.a = a_ ? a_->at(t) : dh2[1];
+    return r;
+  }
+  throw NumericalError("'" + shortText(p_.text()) + "' is defined at t = " + exactNumber(t) +
+                       " but not on either side of it: no rate can be computed");
 }
 
 namespace {

@@ -65,7 +65,10 @@ inline TimeFunctionPtr timeFunction(std::function<TimeValue(double)> f) {
 /// `acceleration` expressions when given, otherwise from 5-point central differences
 /// with step 1e-3·max(1,|t|) (4th order: exact to ~1e-10 for smooth motions; at a kink
 /// the difference returns the mean of the one-sided values, so give derivatives
-/// explicitly for non-smooth motions).
+/// explicitly for non-smooth motions). Within 2h of an end of the expression's domain
+/// (sqrt(t) near 0) one-sided differences are used and checked by halving the step: a
+/// rate that does not settle there (unbounded) is a NumericalError, never a number.
+/// Throws InputError when velocity or acceleration is given for a constant value.
 class ExpressionFunction final : public TimeFunction {
  public:
   ExpressionFunction(const std::string& position, const ParameterSet& params, const std::string& velocity = "",

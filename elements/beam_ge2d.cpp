@@ -73,7 +73,14 @@ void BeamGE2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
   }
 }
 
-void BeamGE2D::addResidual(const Eval& ev, double* r) const {
+void BeamGE2D::addResidual(const Eval& ev, double* r) const { assembleResidual(ev, r, false); }
+
+bool BeamGE2D::addResidualScale(const Eval& ev, double* scale) const {
+  assembleResidual(ev, scale, true);
+  return true;
+}
+
+void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) const {
   forEachElement(
       numElements(), 6, buffer_,
       [&](int e, double* re) {
@@ -87,8 +94,8 @@ void BeamGE2D::addResidual(const Eval& ev, double* r) const {
         const int* ia = &nodeIdx_[3 * elements_[e].a];
         const int* ib = &nodeIdx_[3 * elements_[e].b];
         for (int c = 0; c < 3; ++c) {
-          r[ia[c]] += re[c];
-          r[ib[c]] += re[3 + c];
+          r[ia[c]] += magnitudes ? std::abs(re[c]) : re[c];
+          r[ib[c]] += magnitudes ? std::abs(re[3 + c]) : re[3 + c];
         }
       });
 }

@@ -24,6 +24,7 @@ class BeamGE2D final : public Beam2D {
   std::string typeName() const override { return "beam"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void addResidual(const Eval& e, double* r) const override;
+  bool addResidualScale(const Eval& e, double* scale) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   ElementEnergy energy(const Eval& e) const override;
 
@@ -36,6 +37,8 @@ class BeamGE2D final : public Beam2D {
   Attachment attachmentAt(double xi) const override;
 
  private:
+  // r += the element residuals, or their magnitudes (addResidualScale).
+  void assembleResidual(const Eval& e, double* r, bool magnitudes) const;
   std::vector<std::array<double, 2>> ref_;
   std::vector<double> beta_, cb_, sb_;
   std::vector<BlockId> blocks_;

@@ -120,7 +120,14 @@ void SlidingBeam2D::initialize(State& s) const {
   Beam2D::initialize(s);
 }
 
-void SlidingBeam2D::addResidual(const Eval& ev, double* r) const {
+void SlidingBeam2D::addResidual(const Eval& ev, double* r) const { assembleResidual(ev, r, false); }
+
+bool SlidingBeam2D::addResidualScale(const Eval& ev, double* scale) const {
+  assembleResidual(ev, scale, true);
+  return true;
+}
+
+void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) const {
   forEachElement(
       numElements(), 8, buffer_,
       [&](int e, double* re) {
@@ -133,7 +140,7 @@ void SlidingBeam2D::addResidual(const Eval& ev, double* r) const {
       },
       [&](int e, const double* re) {
         const auto& ix = elemIdx_[e];
-        for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
+        for (int i = 0; i < 8; ++i) r[ix[i]] += magnitudes ? std::abs(re[i]) : re[i];
       });
 }
 

@@ -75,6 +75,7 @@ class SlidingBeam2D final : public Beam2D {
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
   void initialize(State& s) const override;
   void addResidual(const Eval& e, double* r) const override;
+  bool addResidualScale(const Eval& e, double* scale) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   ElementEnergy energy(const Eval& e) const override;
   void checkState(const Eval& e) const override;
@@ -98,6 +99,8 @@ class SlidingBeam2D final : public Beam2D {
   std::string boundaryName(int k) const;
 
  private:
+  // r += the element residuals, or their magnitudes (addResidualScale).
+  void assembleResidual(const Eval& e, double* r, bool magnitudes) const;
   void gather8(int e, const double* v, double* out) const {
     const auto& ix = elemIdx_[e];
     for (int i = 0; i < 8; ++i) out[i] = v[ix[i]];

@@ -85,8 +85,20 @@ Analysis& Model::addAnalysis(std::unique_ptr<Analysis> a) {
   return *analyses_.back();
 }
 
+InputError Model::located(const InputError& e) const {
+  // Parts a tag makes for several components are named "<tag name>:<component>".
+  auto it = sources_.find(e.component());
+  if (it == sources_.end()) it = sources_.find(e.component().substr(0, e.component().find(':')));
+  if (e.located() || it == sources_.end()) return e;
+  return InputError::atLocation(it->second + ": " + e.what());
+}
+
 void Model::finalize() {
-  if (!system_->finalized()) system_->finalize();
+  try {
+    if (!system_->finalized()) system_->finalize();
+  } catch (const InputError& e) {
+    throw located(e);
+  }
 }
 
 namespace {
@@ -125,7 +137,7 @@ RunResult Model::run(const RunSettings& settings) {
     out = std::make_unique<Output>(*system_, sensors_, opt);
     s = system_->makeState(t0_);
   } catch (const InputError& e) {
-    recordFailure(result, FailureKind::Input, e.what(), t0_);
+    recordFailure(result, FailureKind::Input, located(e).what(), t0_);
     return result;
   } catch (const NumericalError& e) {
     recordFailure(result, FailureKind::Numerical, e.what(), std::isnan(e.time()) ? t0_ : e.time());
@@ -153,7 +165,7 @@ RunResult Model::run(const RunSettings& settings) {
   } catch (const NumericalError& e) {
     recordFailure(result, FailureKind::Numerical, e.what(), std::isnan(e.time()) ? s.t : e.time());
   } catch (const InputError& e) {
-    recordFailure(result, FailureKind::Input, e.what(), s.t);
+    recordFailure(result, FailureKind::Input, located(e).what(), s.t);
   } catch (const std::exception& e) {
     recordFailure(result, FailureKind::Other, e.what(), s.t);
   }

@@ -16,11 +16,13 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/system.h"
 #include "output/output.h"
 #include "output/sensor.h"
@@ -137,8 +139,14 @@ class Model {
   double startTime() const { return t0_; }
   void setStartTime(double t0) { t0_ = t0; }
 
+  /// Where component `name` was defined (e.g. "scene.xml:12: <fix> 'f'"), so that an
+  /// error it raises while the model is built or started names that place.
+  void setSource(const std::string& name, const std::string& where) { sources_[name] = where; }
+  /// `e` with the source of the component that raised it in front, when one is known.
+  InputError located(const InputError& e) const;
+
   /// Numbers the coordinates and builds the matrix pattern (run() does it if needed).
-  /// Throws InputError for an inconsistent model.
+  /// Throws InputError for an inconsistent model (located() when its source is known).
   void finalize();
   /// Runs every analysis from the initial state. Never throws for a failure of the run
   /// (bad initial state, Newton failure, I/O): the result says what happened, and the
@@ -151,6 +159,7 @@ class Model {
   std::vector<std::unique_ptr<Analysis>> analyses_;
   OutputOptions output_;
   double t0_ = 0;
+  std::map<std::string, std::string> sources_;
 };
 
 }  // namespace slidebeam

@@ -98,7 +98,6 @@ void pathTag(const Tag& t, SceneBuilder& b, const std::string& control) {
   newtonOptions(t, o.newton);
   o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
   b.model().addAnalysis(std::make_unique<PathFollowingAnalysis>(o));
-  t.noChildren();
 }
 
 void staticTag(const Tag& t, SceneBuilder& b) {
@@ -116,7 +115,6 @@ void staticTag(const Tag& t, SceneBuilder& b) {
   for (const auto& a : b.model().analyses())
     if (a->name() == "dynamic") t.fail("", "<static> must come before <dynamic>");
   b.model().addStatic(o);
-  t.noChildren();
 }
 
 void dynamicTag(const Tag& t, SceneBuilder& b) {
@@ -139,7 +137,6 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   newtonOptions(t, o.newton);
   o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
   b.model().addDynamic(o, tEnd);
-  t.noChildren();
 }
 
 void eigenTag(const Tag& t, SceneBuilder& b) {
@@ -167,7 +164,6 @@ void eigenTag(const Tag& t, SceneBuilder& b) {
   o.framesPerPeriod = t.integer("frames", o.framesPerPeriod, 0);
   if (o.framesPerPeriod > 1000) t.fail("frames", "at most 1000");
   b.model().addEigen(o);
-  t.noChildren();
 }
 
 }  // namespace

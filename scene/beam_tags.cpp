@@ -69,7 +69,6 @@ void beamTag(const Tag& t, SceneBuilder& b) {
     pts = BeamGE2D::mesh({s[0], s[1]}, {e[0], e[1]}, n, sweep);
   }
   b.model().add(std::make_unique<BeamGE2D>(name, sec, pts, b.dofs()));
-  t.noChildren();
 }
 
 void slidingBeamTag(const Tag& t, SceneBuilder& b) {
@@ -89,7 +88,6 @@ void slidingBeamTag(const Tag& t, SceneBuilder& b) {
     if (d.elements > kMaxElements) c.fail("elements", "more than " + std::to_string(kMaxElements) + " elements");
     if (c.has("X0")) d.X0 = c.number("X0");
     c.finish();
-    c.noChildren();
     doms.push_back(d);
   }
   if (doms.empty()) t.fail("", "a slidingBeam needs at least one <domain>");
@@ -133,7 +131,6 @@ void initialTag(const Tag& t, SceneBuilder& b) {
     any = true;
   }
   if (!any) t.fail("", "give at least one of u1, u2, theta, u1dot, u2dot, thetadot (or boundary with Xdot)");
-  t.noChildren();
 }
 
 // Elements [first, last] of the domains named by `domain` / `domains`, or all.

@@ -16,7 +16,6 @@ void pointMassTag(const Tag& t, SceneBuilder& b) {
   const std::string name = b.newName(t);
   const auto p = t.vector("position", 2);
   b.model().add(std::make_unique<PointMass2D>(name, t.positive("m"), p[0], p[1], b.dofs()));
-  t.noChildren();
 }
 
 void rigidBodyTag(const Tag& t, SceneBuilder& b) {
@@ -53,7 +52,6 @@ void rigidBodyTag(const Tag& t, SceneBuilder& b) {
   const auto v = t.vector("velocity", {0.0, 0.0});
   body->setInitialRates({v[0], v[1], t.number("omega", 0.0)});
   b.model().add(std::move(body));
-  t.noChildren();
 }
 
 }  // namespace

@@ -39,7 +39,6 @@ void distributedLoadTag(const Tag& t, SceneBuilder& b) {
   const auto [e0, e1] = loadRange(t, beam);
   const std::array<double, 3> f{t.number("f1", 0.0), t.number("f2", 0.0), t.number("m", 0.0)};
   b.model().add(std::make_unique<DistributedLoad>(name, beam, e0, e1, f, t.timeFunction("scale")));
-  t.noChildren();
 }
 
 void pointLoadTag(const Tag& t, SceneBuilder& b) {
@@ -54,7 +53,6 @@ void pointLoadTag(const Tag& t, SceneBuilder& b) {
   Beam2D& beam = b.ref<Beam2D>(t, "beam", "beam or slidingBeam");
   const double xi = readXi(t, beam, false);
   b.model().add(std::make_unique<PointLoad>(name, beam, xi, f, t.timeFunction("scale")));
-  t.noChildren();
 }
 
 void gravityTag(const Tag& t, SceneBuilder& b) {
@@ -63,7 +61,6 @@ void gravityTag(const Tag& t, SceneBuilder& b) {
   // Every component added so far answers for its own mass (Component::weight).
   if (b.model().addGravity({g[0], g[1]}, scale, b.newName(t)) == 0)
     t.fail("", "no beam, mass or rigid body is defined before <gravity>");
-  t.noChildren();
 }
 
 void bodyLoadTag(const Tag& t, SceneBuilder& b) {
@@ -73,7 +70,6 @@ void bodyLoadTag(const Tag& t, SceneBuilder& b) {
   b.model().add(std::make_unique<BodyLoad>(
       name, body, std::array<double, 3>{t.number("F1", 0.0), t.number("F2", 0.0), t.number("M", 0.0)},
       std::array<double, 2>{p[0], p[1]}, t.timeFunction("scale")));
-  t.noChildren();
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -14,12 +16,14 @@
 namespace slidebeam {
 
 std::string SceneBuilder::newName(const Tag& t) {
-  const std::string n = t.id();
+  std::string n = t.id();
   if (!n.empty()) {
     if (scene_.model.find(n)) t.fail("name", "the name '" + n + "' is already used by another object");
-    return n;
+  } else {
+    n = t.tag() + "#" + std::to_string(++counter_);
   }
-  return t.tag() + "#" + std::to_string(++counter_);
+  scene_.model.setSource(n, t.file() + ":" + std::to_string(t.line()) + ": <" + t.tag() + ">");
+  return n;
 }
 
 void SceneBuilder::countElements(const Tag& t, double n) {
@@ -82,6 +86,60 @@ void sensorTag(const Tag& t, SceneBuilder& b, const TagRegistry& reg) {
   t.fail("", "a sensor needs one of the attributes " + keys);
 }
 
+// A character XML 1.0 allows (its production Char): tab, newline, carriage return and
+// everything from U+0020 except surrogates and U+FFFE/U+FFFF.
+bool xmlChar(unsigned long c) {
+  return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
+         (c >= 0x10000 && c <= 0x10FFFF);
+}
+
+[[noreturn]] void failAt(const std::string& file, int line, const std::string& what) {
+  throw InputError::atLocation(file + ":" + std::to_string(line) + ": " + what);
+}
+
+// What tinyxml2 would accept but get wrong, checked on the raw text before parsing:
+// - it checks each new attribute against the element's others, which is quadratic:
+//   count them (outside quotes, per start tag) and refuse floods;
+// - a character that XML forbids, raw (a NUL byte ends the text early) or as a
+//   reference (`&#0;` is decoded into a NUL that silently cuts the attribute).
+void checkRawText(const std::string& text, const std::string& file) {
+  int line = 1, inTag = 0, attrs = 0, tagLine = 1;
+  char quote = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 && !xmlChar(u)) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02X", u);
+      failAt(file, line, std::string("the control character ") + code + " is not allowed in XML");
+    }
+    if (c == '&' && i + 2 < text.size() && text[i + 1] == '#') {
+      const bool hex = text[i + 2] == 'x';
+      const char* begin = text.c_str() + i + (hex ? 3 : 2);
+      char* end = nullptr;
+      const unsigned long v = std::strtoul(begin, &end, hex ? 16 : 10);
+      if (end == begin || *end != ';' || !xmlChar(v))
+        failAt(file, line, "the character reference '" + text.substr(i, std::min<std::size_t>(12, end - text.c_str() - i + 1)) +
+                               "' is not a character XML allows");
+    }
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '<') {
+      // Comments, declarations and processing instructions hold no attributes.
+      inTag = i + 1 < text.size() && text[i + 1] != '!' && text[i + 1] != '?';
+      attrs = 0;
+      tagLine = line;
+    } else if (c == '>') {
+      inTag = 0;
+    } else if (inTag && (c == '"' || c == '\'')) {
+      quote = c;
+    } else if (inTag && c == '=' && ++attrs > kMaxAttributes) {
+      failAt(file, tagLine, "more than " + std::to_string(kMaxAttributes) + " attributes on one element");
+    }
+  }
+}
+
 Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides& overrides, const TagRegistry& reg) {
   Scene scene;
   scene.file = file;
@@ -90,9 +148,13 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
   if (!root || std::string(root->Name()) != "scene")
     throw InputError::atLocation(file + ":" + std::to_string(root ? root->GetLineNum() : 1) +
                                  ": the root element must be <scene>");
+  if (const tinyxml2::XMLElement* second = root->NextSiblingElement())
+    failAt(file, second->GetLineNum(),
+           "<" + std::string(second->Name()) + "> after </scene>: a scene file holds one <scene> element");
   {
     Tag rt(root, file, scene.params);
     scene.name = rt.str("name", scene.stem);
+    (void)rt.children();  // the scene's children are read below
     rt.finish();
   }
   // Pass 1: parameters in order, with overrides replacing their values.
@@ -120,7 +182,6 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
       t.fail("name", ex.what());
     }
     t.finish();
-    t.noChildren();
   }
   for (const auto& [n, v] : overrides)
     if (!used.count(n)) {
@@ -158,8 +219,9 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
   if (scene.model.analyses().empty())
     throw InputError(file + ": the scene has no analysis; add <static .../> and/or <dynamic .../>");
   try {
-    scene.model.finalize();
+    scene.model.finalize();  // errors of components come back with their element's line
   } catch (const InputError& ex) {
+    if (ex.located()) throw;
     throw InputError(file + ": " + ex.what());
   }
   return scene;
@@ -169,31 +231,7 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
 
 Scene loadSceneText(const std::string& text, const std::string& fileName, const Overrides& overrides,
                     const TagRegistry& registry) {
-  // tinyxml2 checks each new attribute against the element's others, which is
-  // quadratic: count them first (outside quotes, per start tag) and refuse floods.
-  {
-    int line = 1, inTag = 0, attrs = 0, tagLine = 1;
-    char quote = 0;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      const char c = text[i];
-      if (c == '\n') ++line;
-      if (quote) {
-        if (c == quote) quote = 0;
-      } else if (c == '<') {
-        // Comments, declarations and processing instructions hold no attributes.
-        inTag = i + 1 < text.size() && text[i + 1] != '!' && text[i + 1] != '?';
-        attrs = 0;
-        tagLine = line;
-      } else if (c == '>') {
-        inTag = 0;
-      } else if (inTag && (c == '"' || c == '\'')) {
-        quote = c;
-      } else if (inTag && c == '=' && ++attrs > kMaxAttributes) {
-        throw InputError::atLocation(fileName + ":" + std::to_string(tagLine) + ": more than " +
-                                     std::to_string(kMaxAttributes) + " attributes on one element");
-      }
-    }
-  }
+  checkRawText(text, fileName);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     std::ostringstream os;

@@ -39,7 +39,6 @@ void jointTag(const Tag& t, SceneBuilder& b) {
                                             : Joint::Type::Prismatic;
   MarkerSpec m1 = readMarker(t, b, "1"), m2 = readMarker(t, b, "2");
   b.model().add(std::make_unique<Joint>(name, jt, m1, m2, t.number("angleOffset", 0.0), b.dofs()));
-  t.noChildren();
 }
 
 void springTag(const Tag& t, SceneBuilder& b) {
@@ -48,7 +47,6 @@ void springTag(const Tag& t, SceneBuilder& b) {
   std::optional<double> l0;
   if (t.has("length0")) l0 = t.number("length0");
   b.model().add(std::make_unique<SpringDamper>(name, m1, m2, t.number("k"), t.number("c", 0.0), l0));
-  t.noChildren();
 }
 
 }  // namespace

@@ -17,7 +17,6 @@ void registerOutputTags(TagRegistry& r) {
       if (o.vtkEvery < 0) t.fail("vtkEvery", "must not be negative");
     }
     o.vtk = t.flag("vtk", true);
-    t.noChildren();
   });
   r.addSensor("energy", [](const Tag& t, SceneBuilder& b) {
     t.flag("energy", true);

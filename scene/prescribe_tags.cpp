@@ -64,7 +64,6 @@ void fixTag(const Tag& t, SceneBuilder& b) {
         items.push_back({beam.coord(n, comp), std::make_shared<ConstantFunction>(0.0), c + "_" + std::to_string(n)});
     }
     b.model().add(std::make_unique<PrescribedCoordinates>(name, items));
-    t.noChildren();
     return;
   }
   const std::vector<std::string> coords = t.words("coordinates");
@@ -83,7 +82,6 @@ void fixTag(const Tag& t, SceneBuilder& b) {
     items.push_back({id, std::make_shared<ConstantFunction>(v + offsets[i]), c, {controlled, v}});
   }
   b.model().add(std::make_unique<PrescribedCoordinates>(name, items));
-  t.noChildren();
 }
 
 void prescribeTag(const Tag& t, SceneBuilder& b) {
@@ -107,7 +105,6 @@ void prescribeTag(const Tag& t, SceneBuilder& b) {
   const LoadControl control{t.flag("controlled", false), restValue(t, b, c)};
   b.model().add(
       std::make_unique<PrescribedCoordinates>(name, std::vector<PrescribedCoordinates::Item>{{id, f, c, control}}));
-  t.noChildren();
 }
 
 void boundaryTag(const Tag& t, SceneBuilder& b) {
@@ -116,7 +113,6 @@ void boundaryTag(const Tag& t, SceneBuilder& b) {
   const std::string who = "boundary " + t.str("at");
   if (!t.has("kinematic")) t.fail("kinematic", "give the boundary motion X_k(t) as an expression of t");
   beam.setBoundaryKinematic(k, t.timeFunction("kinematic", "velocity", "acceleration"), who);
-  t.noChildren();
 }
 
 }  // namespace

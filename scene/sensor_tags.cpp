@@ -18,13 +18,11 @@ namespace {
 void bodySensorTag(const Tag& t, SceneBuilder& b) {
   auto& body = b.ref<RigidBody2D>(t, "body", "rigidBody");
   b.model().addSensor(std::make_unique<BodySensor>(t.id(), body, t.fields("fields", BodySensor::validFields())));
-  t.noChildren();
 }
 
 void momentumSensorTag(const Tag& t, SceneBuilder& b) {
   t.flag("momentum", true);
   b.model().addSensor(std::make_unique<MomentumSensor>(t.id()));
-  t.noChildren();
 }
 
 void beamSensorTag(const Tag& t, SceneBuilder& b) {
@@ -67,7 +65,6 @@ void beamSensorTag(const Tag& t, SceneBuilder& b) {
   auto sensor = std::make_unique<BeamSensor>(t.id(), beam, where, value, fields);
   if (t.has("frame")) sensor->setFrame(&b.ref<RigidBody2D>(t, "frame", "rigidBody"));
   b.model().addSensor(std::move(sensor));
-  t.noChildren();
 }
 
 // A reaction sensor on any component that reports reactions (Component::reactionFields).
@@ -79,7 +76,6 @@ void constraintSensorTag(const Tag& t, SceneBuilder& b) {
   if (valid.empty()) t.fail("constraint", "'" + n + "' is a " + c->typeName() + ", which has no reactions");
   b.model().addSensor<ReactionSensor>(t.id(), *c,
                                       t.has("fields") ? t.fields("fields", valid) : c->defaultReactionFields());
-  t.noChildren();
 }
 
 }  // namespace

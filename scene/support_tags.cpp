@@ -33,7 +33,6 @@ void sectionTag(const Tag& t, SceneBuilder& b) {
                      "with <movingSupport> or <fix> instead");
   b.model().add<MovingSupport>(name, beam, beam.boundaryXi(k), sectionFrame(beam, t.number("x")),
                                MovingSupport::Options{});
-  t.noChildren();
 }
 
 void movingSupportTag(const Tag& t, SceneBuilder& b) {
@@ -53,7 +52,6 @@ void movingSupportTag(const Tag& t, SceneBuilder& b) {
   if (t.has("supplyRate")) opt.supplyRate = t.number("supplyRate");
   opt.reactionTerm = t.flag("reactionTerm", true);
   b.model().add(std::make_unique<MovingSupport>(name, beam, xi, f, opt, b.dofs()));
-  t.noChildren();
 }
 
 void guideTag(const Tag& t, SceneBuilder& b) {
@@ -69,7 +67,6 @@ void guideTag(const Tag& t, SceneBuilder& b) {
   FrameSpec f = FrameSpec::ground(o[0], o[1], std::atan2(dir[1], dir[0]));
   mountOnBody(t, b, f);
   b.model().add(std::make_unique<PrismaticGuide>(name, beam, d, f, opt, b.dofs()));
-  t.noChildren();
 }
 
 // Marker <suffix>: on body<suffix>, on a beam node (beam<suffix> with xi<suffix> or

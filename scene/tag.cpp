@@ -173,6 +173,7 @@ TimeFunctionPtr Tag::timeFunction(const std::string& a, const std::string& vel, 
 }
 
 std::vector<Tag> Tag::children() const {
+  childrenRead_ = true;
   std::vector<Tag> c;
   for (const tinyxml2::XMLElement* x = e_->FirstChildElement(); x; x = x->NextSiblingElement())
     c.emplace_back(x, file_, params_);
@@ -186,13 +187,15 @@ void Tag::finish() const {
     const std::string near = nearestName(at->Name(), known);
     fail(at->Name(), std::string("unknown attribute") + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
-}
-
-void Tag::noChildren() const {
-  if (e_->FirstChildElement()) {
-    Tag child(e_->FirstChildElement(), file_, params_);
-    child.fail("", "unexpected element inside <" + tag_ + ">");
-  }
+  if (!childrenRead_)
+    if (const tinyxml2::XMLElement* x = e_->FirstChildElement())
+      Tag(x, file_, params_).fail("", "<" + tag_ + "> takes no child elements");
+  for (const tinyxml2::XMLNode* n = e_->FirstChild(); n; n = n->NextSibling())
+    if (const tinyxml2::XMLText* text = n->ToText()) {
+      const std::string v = text->Value();
+      if (v.find_first_not_of(" \t\r\n") != std::string::npos)
+        fail("", "text inside <" + tag_ + "> has no meaning ('" + shortText(v) + "'); values are attributes");
+    }
 }
 
 }  // namespace slidebeam

@@ -59,13 +59,13 @@ class Tag {
   /// attributes (`vel`, `acc`); nullptr if a is absent.
   TimeFunctionPtr timeFunction(const std::string& a, const std::string& vel = "", const std::string& acc = "") const;
 
+  /// The child elements; a tag that asks for them takes children (see finish()).
   std::vector<Tag> children() const;
   /// Throws InputError located at this tag; `attr` may be empty.
   [[noreturn]] void fail(const std::string& attr, const std::string& what) const;
-  /// Rejects attributes that were never asked about.
+  /// Rejects what the factory did not read: attributes it never asked about, child
+  /// elements when it never asked for children(), and any text that is not blank.
   void finish() const;
-  /// Rejects child elements (for leaf tags).
-  void noChildren() const;
 
  private:
   const char* raw(const std::string& a) const;
@@ -73,6 +73,7 @@ class Tag {
   std::string file_, tag_;
   const ParameterSet& params_;
   mutable std::set<std::string> known_;
+  mutable bool childrenRead_ = false;
 };
 
 }  // namespace slidebeam

@@ -33,6 +33,65 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
   refreshNext_ = false;
 }
 
+void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail) {
+  const int nq = p.numCoordinates();
+  lost_.setZero(x.size());
+  for (int i = 0; i < nq; ++i) {
+    const double xn = x[i] + dx_[i];
+    lost_[i] = dx_[i] - (xn - x[i]);  // exact: the part of the correction rounding dropped
+    x[i] = xn;
+  }
+  for (int i = nq; i < x.size(); ++i) x[i] += dx_[i];
+  const CscMatrix* J = p.lastJacobian();
+  if (!J || J->n < nq || nq == 0) return;
+  // ‖J·lost‖ ≤ ‖J‖∞‖lost‖∞: the product is formed only when that bound is not already
+  // far below the residual just solved for (‖J‖∞ sampled every 64 matrices, its maximum
+  // kept: an overestimate only costs a product).
+  if (stats_.jacobians != normSampled_ && (normSampled_ < 0 || stats_.jacobians % 64 == 0)) {
+    normSampled_ = stats_.jacobians;
+    rowSums_.setZero(nq);
+    for (int j = 0; j < nq; ++j)
+      for (int k = J->colPtr[j]; k < J->colPtr[j + 1]; ++k)
+        if (J->rowIdx[k] < nq) rowSums_[J->rowIdx[k]] += std::abs(J->values[k]);
+    normJ_ = std::max(normJ_, rowSums_.maxCoeff());
+  }
+  const double rmax = r_.head(nq).cwiseAbs().maxCoeff();
+  if (normJ_ * lost_.head(nq).cwiseAbs().maxCoeff() <= 0.5 * rmax) return;
+  // r(x_new) ≈ r + J·(applied) = (r + J·Δ) − J·lost, and r + J·Δ is what the accepted
+  // iteration leaves anyway: J·lost is the residual rounding adds.
+  lostResidual_.setZero(x.size());
+  for (int j = 0; j < nq; ++j)
+    if (lost_[j] != 0.0)
+      for (int k = J->colPtr[j]; k < J->colPtr[j + 1]; ++k)
+        if (J->rowIdx[k] < nq) lostResidual_[J->rowIdx[k]] += J->values[k] * lost_[j];
+  // Usually far below the residual just solved for: then there is nothing to check.
+  const bool suspect = lostResidual_.head(nq).cwiseAbs().maxCoeff() > 0.5 * rmax;
+  if (!suspect || !p.residualScale(x, scale_)) return;
+  // Rows where every term is tiny (a free end's moment) sit at the rounding floor of
+  // their neighbours' stiffness: what matters is lost force against the model's forces.
+  const double floor = 1e-6 * scale_.head(nq).maxCoeff();
+  int worst = -1;
+  double ratio = 0;
+  for (int i = 0; i < nq; ++i) {
+    const double q = std::abs(lostResidual_[i]) / (scale_[i] + 1e-300);
+    if (std::abs(lostResidual_[i]) > std::max(1e-6 * scale_[i], floor) && q > ratio) {
+      ratio = q;
+      worst = i;
+    }
+  }
+  if (worst < 0) return;
+  fail.residual = std::abs(lostResidual_[worst]);
+  fail.worstIndex = worst;
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "the correction is below the precision of the coordinates but leaves %.3g of the %.3g that the "
+                "equation balances unresolved: a stiffness too large for double precision (a spring or penalty whose "
+                "deflection rounds to zero)",
+                std::abs(lostResidual_[worst]), scale_[worst]);
+  refreshNext_ = true;
+  throw ConvergenceError(buf, fail);
+}
+
 void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
   NewtonRecord fail;
@@ -114,13 +173,14 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
           continue;
         }
       }
-      x += dx_;
       // Accept when the estimated remaining error is within tolerance, or when the
       // increment itself is far below it (round-off level).
       if (eta * n <= 1.0 || n <= 1e-3) {
+        applyResolved(p, x, fail);
         eta_ = eta;
         return;
       }
+      x += dx_;
       prev = n;
     }
     if (!restart) {

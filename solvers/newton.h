@@ -7,6 +7,13 @@
 // iteration contracts linearly with rate θ_k = ‖Δ_k‖/‖Δ_{k-1}‖, and the remaining error
 // is estimated as θ/(1−θ)‖Δ_k‖ (Hairer & Wanner, Solving ODEs II, §IV.8); the iterate
 // is accepted when that estimate is ≤ 1. The residual is also required to be finite.
+//
+// An accepted correction that the coordinates cannot represent (x + Δ rounds back to
+// x) leaves the residual J·(the lost part) unbalanced: with a stiffness so large that its
+// deflection is below the precision of the coordinates (a spring of k = 1e18 under a
+// weight) the increment test passes while the force is wrong. Such an iterate is
+// rejected when the lost residual exceeds 1e-6 of the force the equation balances
+// (theory §T-8.5).
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -28,6 +35,13 @@ class NonlinearProblem {
   virtual void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) = 0;
   /// Iteration matrix at x (pattern fixed).
   virtual const CscMatrix& jacobian(const Eigen::VectorXd& x) = 0;
+  /// Per equation, the sum of the magnitudes of the terms whose sum is r(x) (the force
+  /// that the equation balances; System::channelResiduals). Returns false when the
+  /// problem cannot tell; Newton then skips its resolution check.
+  virtual bool residualScale(const Eigen::VectorXd& x, Eigen::VectorXd& scale) { return false; }
+  /// The iteration matrix last assembled, if it is still held (its coordinate block is
+  /// what the resolution check multiplies); nullptr skips that check.
+  virtual const CscMatrix* lastJacobian() const { return nullptr; }
 };
 
 struct NewtonOptions {
@@ -71,12 +85,17 @@ class NewtonSolver {
  private:
   double norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const;
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
+  /// Applies the accepted increment and throws ConvergenceError when what rounding lost
+  /// of it leaves an equation out of balance (see the header comment).
+  void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
   double eta_ = 1.0;  // contraction estimate carried between solves
   NewtonStats stats_;
-  Eigen::VectorXd r_, dx_, x0_;
+  Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
+  double normJ_ = 0;        // max sampled ‖J‖∞ over the coordinate block
+  long normSampled_ = -1;   // stats_.jacobians when it was last sampled
 };
 
 }  // namespace slidebeam

@@ -21,6 +21,15 @@ class StaticSolver::Problem final : public NonlinearProblem {
     sys_.residual(s_.eval(), full_);
     r = full_.head(size());
   }
+  bool residualScale(const Eigen::VectorXd& x, Eigen::VectorXd& scale) override {
+    s_.z.head(size()) = x;
+    sys_.residualScale(s_.eval(), full_);
+    scale = full_.head(size());
+    return true;
+  }
+  // The system's matrix: its coordinate block is the iteration matrix's (the multiplier
+  // rows and columns differ only by scaling), and it outlives this problem.
+  const CscMatrix* lastJacobian() const override { return &sys_.matrix(); }
   const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
     s_.z.head(size()) = x;
     sys_.jacobian(s_.eval(), {1.0, 0.0, 0.0});

@@ -63,6 +63,16 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
     r = full_.head(nu_);
     for (int i = nf_; i < nu_; ++i) r[i] *= scale_;
   }
+  bool residualScale(const Eigen::VectorXd& x, Eigen::VectorXd& scale) override {
+    setState(x);
+    sys_.residualScale(x_.eval(), full_);
+    scale = full_.head(nu_);
+    scale.tail(nu_ - nf_) *= scale_;
+    return true;
+  }
+  // The system's matrix: its coordinate block is the iteration matrix's (the multiplier
+  // rows and columns differ only by scaling), and it outlives this problem.
+  const CscMatrix* lastJacobian() const override { return &sys_.matrix(); }
   const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
     setState(x);
     sys_.jacobian(x_.eval(), {1.0, kd_, km_});

@@ -35,7 +35,6 @@ void groundSpringTag(const Tag& t, SceneBuilder& b) {
   auto& m = b.ref<PointMass2D>(t, "mass", "pointMass");
   const int c = t.choice("coordinate", {"x", "y"}, "x") == "x" ? 0 : 1;
   b.model().add<GroundSpring>(name, m.coord(c), t.number("k"), m.initialPosition()[c]);
-  t.noChildren();
 }
 
 }  // namespace slidebeam::extension
