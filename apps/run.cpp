@@ -203,6 +203,13 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
   }
+  // The status is claimed before anything is touched: when run.json cannot be written
+  // (a full disk) nothing runs, and the earlier outputs stay as they were; when it fails
+  // later, run.json keeps saying "running", never an earlier run's "completed".
+  if (!writeStatus(dir, "running", "", scene.model.startTime(), RunCounters{}, wall(), opt.scene, "", "")) {
+    std::fprintf(stderr, "slidebeam: nothing was run, the outputs in %s are untouched\n", dir.c_str());
+    return kOtherError;
+  }
   CliObserver obs(opt, dir, wall);
   RunSettings rs;
   rs.outDir = dir;

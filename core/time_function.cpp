@@ -59,13 +59,14 @@ TimeValue ExpressionFunction::eval(double t) const {
     if (!defined) continue;
     const double coarse[5] = {f[0], f[2], f[4], f[6], f[8]};
     const auto dh = oneSided(coarse, side * h), dh2 = oneSided(f, side * h / 2);
-    const bool settles = std::abs(dh[0] - dh2[0]) <= 1e-3 * std::abs(dh2[0]) + 1e-9 &&
-                         std::abs(dh[1] - dh2[1]) <= 1e-3 * std::abs(dh2[1]) + 1e-9;
-    if (!settles)
+    // An unbounded derivative grows as the step shrinks (sqrt(t): h^-1/2); a bounded one
+    // settles, if slowly where a higher derivative is unbounded (t^2.5: its acceleration).
+    auto grows = [](double coarse, double fine) { return std::abs(fine) > 1.2 * std::abs(coarse) + 1e-9; };
+    if (grows(dh[0], dh2[0]) || grows(dh[1], dh2[1]))
       throw NumericalError("'" + shortText(p_.text()) + "' is not defined " + (side > 0 ? "before" : "after") +
                            " t = " + exactNumber(t) + " and its rate or acceleration there is not bounded (one-sided " +
-                           "differences do not settle); give velocity and acceleration explicitly, or a motion " +
-                           "with bounded derivatives");
+                           "differences grow as the step shrinks); give velocity and acceleration explicitly, or a " +
+                           "motion with bounded derivatives");
     r.v = v_ ? v_->at(t) : dh2[0];
     r.a = a_ ? a_->at(t) : dh2[1];
     return r;

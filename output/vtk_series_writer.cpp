@@ -123,7 +123,10 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
   const bool ok = std::fwrite(xml.data(), 1, xml.size(), f) == xml.size() &&
                   std::fwrite(data.data(), 1, data.size(), f) == data.size() &&
                   std::fwrite(tail.data(), 1, tail.size(), f) == tail.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write VTK frame '" + path + "'");
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(path.c_str());  // a torn frame must not lie beside the listed ones
+    throw std::runtime_error("cannot write VTK frame '" + path + "' (disk full?)");
+  }
   times_.push_back(t);
   files_.push_back(file);
   if (wallNow() - lastIndex_ >= 0.2) writeIndex();
@@ -143,8 +146,10 @@ void VtkSeriesWriter::writeIndex() {
   s += "  </Collection>\n</VTKFile>\n";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   const bool ok = f && std::fwrite(s.data(), 1, s.size(), f) == s.size();
-  if (f && std::fclose(f) != 0) throw std::runtime_error("cannot write '" + tmp + "'");
-  if (!ok) throw std::runtime_error("cannot write '" + tmp + "'");
+  if ((f && std::fclose(f) != 0) || !ok) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write '" + tmp + "' (disk full?); the previous index is kept");
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot replace '" + path + "'");
   indexed_ = files_.size();
   lastIndex_ = wallNow();

@@ -57,7 +57,7 @@ bool StaticAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   CounterRecord<StaticSolver> record(solver, rc.counters);
   bool wroteLast = false;
   try {
-    return solver.solve(
+    const bool complete = solver.solve(
         s,
         [&](const State& x, double factor) {
           const auto w = Clock::now();
@@ -67,6 +67,9 @@ bool StaticAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
           if (rc.progress) rc.progress(factor, x.t);
         },
         rc.stop);
+    // Interrupted: the last converged increment is the row and frame it ends with.
+    if (!complete && !wroteLast) out.staticIncrement(s, true);
+    return complete;
   } catch (const NumericalError&) {
     // A failed statics keeps what it reached: the last converged increment (s holds it)
     // is a row and a frame, so the output shows where it stopped.

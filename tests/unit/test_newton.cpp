@@ -147,5 +147,54 @@ TEST(Newton, FailureIsAConvergenceErrorWithItsRecord) {
   }
 }
 
+// r(x) = k (x − 1) − w: a spring of stiffness k holding a weight w, with x ≈ 1 (an
+// absolute position). Its two terms are the residual scale.
+class StiffSpring final : public NonlinearProblem {
+ public:
+  explicit StiffSpring(double k) : k_(k) {
+    J_.n = 1;
+    J_.colPtr = {0, 1};
+    J_.rowIdx = {0};
+    J_.values = {k};
+  }
+  int size() const override { return 1; }
+  int numCoordinates() const override { return 1; }
+  void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
+    r.resize(1);
+    r[0] = k_ * (x[0] - 1.0) - 9.81;
+  }
+  const CscMatrix& jacobian(const Eigen::VectorXd&) override { return J_; }
+  const CscMatrix* lastJacobian() const override { return &J_; }
+  bool residualScale(const Eigen::VectorXd& x, Eigen::VectorXd& scale) override {
+    scale = Eigen::VectorXd::Constant(1, std::abs(k_ * (x[0] - 1.0)) + 9.81);
+    return true;
+  }
+
+ private:
+  double k_;
+  CscMatrix J_;
+};
+
+TEST(Newton, ACorrectionLostToRoundingThatLeavesTheEquationUnbalancedIsRefused) {
+  NewtonSolver s(NewtonOptions{}, LinearSolverKind::Klu);
+  // k = 1e18: the deflection 9.81e-18 is below half an ulp of 1, so x + Δ == x.
+  StiffSpring stiff(1e18);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
+  try {
+    s.solve(stiff, x);
+    FAIL() << "accepted x = " << x[0] << " with the weight unbalanced";
+  } catch (const ConvergenceError& e) {
+    EXPECT_NE(e.why().find("too large for double precision"), std::string::npos) << e.why();
+    EXPECT_NEAR(e.record().residual, 9.81, 1e-12);
+    EXPECT_EQ(e.record().worstIndex, 0);
+  }
+  // k = 1e10: resolved, the spring carries the weight to round-off.
+  NewtonSolver t(NewtonOptions{}, LinearSolverKind::Klu);
+  StiffSpring soft(1e10);
+  x = Eigen::VectorXd::Ones(1);
+  t.solve(soft, x);
+  EXPECT_NEAR(1e10 * (x[0] - 1.0), 9.81, 1e-5);
+}
+
 }  // namespace
 }  // namespace slidebeam

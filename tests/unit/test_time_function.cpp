@@ -21,6 +21,32 @@ TEST(TimeFunction, ExpressionDerivativesByDifferencesAreAccurateForSmoothMotion)
   }
 }
 
+TEST(TimeFunction, AtTheEndOfItsDomainOneSidedDifferencesAreExactOrRefused) {
+  ParameterSet p;
+  // sqrt(t)^4 = t² is defined from t = 0 on: at and just after 0 the forward stencils
+  // (exact for polynomials of degree 4) give the rates; behind 1 (sqrt(1 - t)^4) the
+  // backward ones.
+  ExpressionFunction f("sqrt(t)^4", p), g("sqrt(1 - t)^4", p);
+  for (double t : {0.0, 1e-4, 1.5e-3}) {
+    const TimeValue v = f.eval(t);
+    EXPECT_NEAR(v.v, 2 * t, 1e-9) << t;
+    EXPECT_NEAR(v.a, 2.0, 1e-6) << t;
+    const TimeValue w = g.eval(1.0 - t);
+    EXPECT_NEAR(w.v, -2 * t, 1e-9) << t;
+    EXPECT_NEAR(w.a, 2.0, 1e-6) << t;
+  }
+  // sqrt(t) has an infinite rate at 0: refused, not a large finite number.
+  ExpressionFunction r("sqrt(t)", p);
+  EXPECT_THROW(r.eval(0.0), NumericalError);
+  EXPECT_NO_THROW(r.eval(0.5));
+}
+
+TEST(TimeFunction, RatesOfAConstantAreRefused) {
+  ParameterSet p;
+  EXPECT_THROW(ExpressionFunction("2", p, "1"), InputError);
+  EXPECT_THROW(ExpressionFunction("2", p, "", "1"), InputError);
+}
+
 TEST(TimeFunction, ExplicitDerivativesAreUsedWhenGiven) {
   ExpressionFunction f("t^3", ParameterSet{}, "3*t^2", "6*t");
   const TimeValue v = f.eval(2.0);
