@@ -10,11 +10,11 @@
 #include <climits>
 
 #include "apps/run.h"
+#include "apps/stop_signal.h"
 #include "apps/study/study.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
 }  // namespace
 
 namespace {
@@ -101,13 +101,11 @@ int cli(int argc, char** argv) {
     const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
     so.program = n > 0 ? std::string(exe, static_cast<std::size_t>(n)) : std::string(argv[0]);
     for (int i = 0; i < argc; ++i) so.command += (i ? " " : "") + std::string(argv[i]);
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+    slidebeam::installStopSignals(&g_stop);
     return slidebeam::study::runStudy(so, &g_stop);
   }
   if (!parseSets(sets, ro.overrides)) return slidebeam::kInputError;
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  slidebeam::installStopSignals(&g_stop);
   return slidebeam::runScene(ro, &g_stop);
 }
 

@@ -17,6 +17,7 @@
 #include "apps/json_text.h"
 #include "apps/progress.h"
 #include "core/errors.h"
+#include "apps/stop_signal.h"
 #include "scene/standard_tags.h"
 
 namespace fs = std::filesystem;
@@ -26,10 +27,8 @@ namespace {
 
 // run.json: the status of the run next to its outputs (completed, failed, interrupted,
 // or running while it goes on), with the reason, the last time reached and the counts.
-bool writeStatus(const std::string& dir, const std::string& status, const std::string& reason, double t,
-                 const RunCounters& c, double wall, const std::string& scene, const std::string& csv,
-                 const std::string& pvd) {
-  const std::string path = dir + "/run.json", tmp = path + ".tmp";
+std::string statusJson(const std::string& status, const std::string& reason, double t, const RunCounters& c,
+                       double wall, const std::string& scene, const std::string& csv, const std::string& pvd) {
   std::ostringstream body;
   char buf[512];
   std::snprintf(
@@ -53,12 +52,20 @@ bool writeStatus(const std::string& dir, const std::string& status, const std::s
     body << (c.criticalPoints.empty() ? "],\n" : "\n  ],\n");
   }
   body << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
+  return body.str();
+}
+
+bool writeStatus(const std::string& dir, const std::string& status, const std::string& reason, double t,
+                 const RunCounters& c, double wall, const std::string& scene, const std::string& csv,
+                 const std::string& pvd) {
+  const std::string path = dir + "/run.json", tmp = path + ".tmp";
+  const std::string body = statusJson(status, reason, t, c, wall, scene, csv, pvd);
   // Written whole to a temporary and renamed over run.json: a failed write (a full disk,
   // a directory in the way, the output directory removed) keeps the previous run.json.
   bool ok;
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << body.str();
+    f << body;
     f.flush();
     ok = static_cast<bool>(f);
   }
@@ -126,6 +133,7 @@ class CliObserver final : public RunObserver {
     pvd_ = out.pvdPath();
     setup_ = wall_();
     writeStatus(dir_, "running", "", s.t, RunCounters{}, wall_(), opt_.scene, csv_, pvd_);
+    stopOnSignalWhileSolving();  // from here a signal ends the run after its step
     isStarted_ = true;
   }
   void analysisStarted(const Analysis& a) override { bar_ = std::make_unique<Progress>(opt_.quiet, a.name()); }
@@ -178,6 +186,7 @@ int checkScene(const std::string& path, const Overrides& overrides) {
 }
 
 int runScene(const RunOptions& opt, const std::atomic<bool>* stop) {
+  exitOnSignalDuringSetup("", "", "slidebeam: stopped by a signal while reading the scene; nothing was run\n");
   Scene scene;
   try {
     scene = loadScene(opt.scene, opt.overrides, allTags());
@@ -210,6 +219,10 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
     std::fprintf(stderr, "slidebeam: nothing was run, the outputs in %s are untouched\n", dir.c_str());
     return kOtherError;
   }
+  exitOnSignalDuringSetup(dir + "/run.json",
+                          statusJson("interrupted", "stopped by a signal during set-up", scene.model.startTime(),
+                                     RunCounters{}, 0.0, opt.scene, "", ""),
+                          "slidebeam: stopped by a signal during set-up; nothing was solved\n");
   CliObserver obs(opt, dir, wall);
   RunSettings rs;
   rs.outDir = dir;
@@ -231,6 +244,9 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
     writeStatus(dir, "failed", r.reason, r.time, r.counters, wall(), opt.scene, "", "");
     return code;
   }
+  if (r.status == RunStatus::Interrupted)
+    std::fprintf(stderr, "\nslidebeam: stopped by a signal at t = %.9g s; the output up to there is complete\n",
+                 r.time);
   if (r.failure == FailureKind::Numerical)
     std::fprintf(stderr, "\nslidebeam: numerical failure at t = %.9g s: %s\n", r.failureTime, r.reason.c_str());
   else if (r.failure == FailureKind::Input)
