@@ -10,6 +10,7 @@
 #include <climits>
 
 #include "apps/run.h"
+#include "core/errors.h"
 #include "apps/stop_signal.h"
 #include "apps/study/study.h"
 
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "slidebeam: out of memory\n");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "slidebeam: error: %s\n", e.what());
+    std::fprintf(stderr, "slidebeam: error: %s\n", slidebeam::describe(e).c_str());
   } catch (...) {
     std::fprintf(stderr, "slidebeam: unknown error\n");
   }

@@ -9,7 +9,11 @@
 //       └─ SingularMatrixError a factorization hit a zero pivot (with the unknown)
 //   PreconditionError          a programming error of a C++ caller (std::logic_error)
 #pragma once
+#include <cxxabi.h>
+
+#include <cstdlib>
 #include <limits>
+#include <typeinfo>
 #include <stdexcept>
 #include <string>
 
@@ -105,6 +109,16 @@ class PreconditionError : public std::logic_error {
 /// Throws PreconditionError with `message` unless `condition` holds.
 inline void require(bool condition, const std::string& message) {
   if (!condition) throw PreconditionError(message);
+}
+
+/// "what (its class)" for an exception that is not one of slidebeam's own: where a run
+/// ends on an unexpected error, the message names what was thrown.
+inline std::string describe(const std::exception& e) {
+  int status = 0;
+  char* name = abi::__cxa_demangle(typeid(e).name(), nullptr, nullptr, &status);
+  const std::string cls = status == 0 && name ? name : typeid(e).name();
+  std::free(name);
+  return std::string(e.what()) + " (" + cls + ")";
 }
 
 }  // namespace slidebeam

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/expression.h"
 #include "core/state.h"
 #include "elements/beam_kernels.h"
 #include "output/drawing.h"
@@ -19,7 +20,13 @@ void Beam2D::createNodes(DofMap& dofs, const std::vector<double>& xi) {
   require(nodes_.empty(), "Beam2D::createNodes called twice");
   require(xi.size() >= 2, "Beam2D: need at least two nodes");
   for (std::size_t i = 0; i < xi.size(); ++i) {
-    require(i == 0 || xi[i] > xi[i - 1], "Beam2D: node coordinates must increase");
+    // Reachable from input (a length of 1e308 makes the coordinates infinite; 1e-320 next
+    // to 1 makes neighbours equal): an input error, not a programming one.
+    if (!std::isfinite(xi[i]) || (i > 0 && !(xi[i] > xi[i - 1])))
+      throw InputError(typeName() + " '" + this->name() + "': the material coordinates of its nodes must be finite " +
+                       "and increase (node " + std::to_string(i) + ": xi = " + exactNumber(xi[i]) +
+                       (i > 0 ? " after " + exactNumber(xi[i - 1]) : std::string()) +
+                       "); a length far out of scale for double precision?");
     nodes_.push_back({xi[i], dofs.addCoordinates(3, this)});
   }
 }

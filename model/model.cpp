@@ -143,7 +143,7 @@ RunResult Model::run(const RunSettings& settings) {
     recordFailure(result, FailureKind::Numerical, e.what(), std::isnan(e.time()) ? t0_ : e.time());
     return result;
   } catch (const std::exception& e) {
-    recordFailure(result, FailureKind::Other, e.what(), t0_);
+    recordFailure(result, FailureKind::Other, describe(e), t0_);
     return result;
   }
   RunObserver* obs = settings.observer;
@@ -167,7 +167,7 @@ RunResult Model::run(const RunSettings& settings) {
   } catch (const InputError& e) {
     recordFailure(result, FailureKind::Input, located(e).what(), s.t);
   } catch (const std::exception& e) {
-    recordFailure(result, FailureKind::Other, e.what(), s.t);
+    recordFailure(result, FailureKind::Other, describe(e), s.t);
   }
   try {
     out->finish(s);

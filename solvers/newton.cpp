@@ -82,11 +82,11 @@ void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, Newton
   if (worst < 0) return;
   fail.residual = std::abs(lostResidual_[worst]);
   fail.worstIndex = worst;
-  char buf[240];
+  char buf[400];
   std::snprintf(buf, sizeof buf,
                 "the correction is below the precision of the coordinates but leaves %.3g of the %.3g that the "
                 "equation balances unresolved: a stiffness too large for double precision (a spring or penalty whose "
-                "deflection rounds to zero)",
+                "deflection rounds to zero), or an iterate far outside the model's scale",
                 std::abs(lostResidual_[worst]), scale_[worst]);
   refreshNext_ = true;
   throw ConvergenceError(buf, fail);

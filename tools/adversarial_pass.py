@@ -215,6 +215,11 @@ def judge(case, code, err, out_dir, signalled, hung):
     return None
 
 
+def first_line(err):
+    lines = [x for x in err.splitlines() if x.strip()]
+    return lines[0][:160] if lines else ""
+
+
 def run_case(exe, case, work):
     out_dir = os.path.join(work, "out")
     os.makedirs(out_dir)
@@ -247,7 +252,8 @@ def run_case(exe, case, work):
             _, err = p.communicate()
             hung = True
     code = p.returncode
-    return judge(case, code, err.decode(errors="replace"), out_dir, signalled, hung), code
+    text = err.decode(errors="replace")
+    return judge(case, code, text, out_dir, signalled, hung), code, first_line(text)
 
 
 def main():
@@ -255,17 +261,21 @@ def main():
     ap.add_argument("build")
     ap.add_argument("--seed", type=int, default=14)
     ap.add_argument("--report")
+    ap.add_argument("--log", help="one line per case: class, name, exit code, first line of stderr")
     a = ap.parse_args()
     exe = os.path.join(os.path.abspath(a.build), "slidebeam")
     rng = random.Random(a.seed)
     all_cases = cases(rng)
     table, failed = {}, 0
+    log = open(a.log, "w") if a.log else None
     for c in all_cases:
         work = tempfile.mkdtemp(prefix="sb-adv-")
         try:
-            why, code = run_case(exe, c, work)
+            why, code, said = run_case(exe, c, work)
         finally:
             shutil.rmtree(work, ignore_errors=True)
+        if log:
+            log.write(f"{c.cls} | {c.name!r} | exit {code} | {said}\n")
         t = table.setdefault(c.cls, [0, 0, {}])
         t[0] += 1
         t[2][code] = t[2].get(code, 0) + 1
