@@ -1,0 +1,1 @@
+<scene><parameter name="a" value="1&#0;2"/><static/></scene>

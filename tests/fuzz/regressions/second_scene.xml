@@ -1,0 +1,1 @@
+<scene><static/></scene><scene/>
