@@ -10,9 +10,9 @@
 #include <climits>
 
 #include "apps/run.h"
-#include "core/errors.h"
 #include "apps/stop_signal.h"
 #include "apps/study/study.h"
+#include "core/errors.h"
 
 namespace {
 std::atomic<bool> g_stop{false};

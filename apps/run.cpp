@@ -16,8 +16,8 @@
 
 #include "apps/json_text.h"
 #include "apps/progress.h"
-#include "core/errors.h"
 #include "apps/stop_signal.h"
+#include "core/errors.h"
 #include "scene/standard_tags.h"
 
 namespace fs = std::filesystem;

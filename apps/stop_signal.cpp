@@ -16,9 +16,7 @@ std::atomic<bool>* g_flag = nullptr;
 std::atomic<bool> g_setup{false};
 char g_path[4096], g_tmp[4100], g_body[4096], g_message[512];
 
-void copy(char* dst, std::size_t n, const std::string& s) {
-  std::snprintf(dst, n, "%s", s.c_str());
-}
+void copy(char* dst, std::size_t n, const std::string& s) { std::snprintf(dst, n, "%s", s.c_str()); }
 
 extern "C" void onStopSignal(int) {
   if (!g_setup.load()) {

@@ -13,9 +13,9 @@
 
 #include <cstdlib>
 #include <limits>
-#include <typeinfo>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 
 namespace slidebeam {
 

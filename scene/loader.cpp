@@ -120,8 +120,9 @@ void checkRawText(const std::string& text, const std::string& file) {
       char* end = nullptr;
       const unsigned long v = std::strtoul(begin, &end, hex ? 16 : 10);
       if (end == begin || *end != ';' || !xmlChar(v))
-        failAt(file, line, "the character reference '" + text.substr(i, std::min<std::size_t>(12, end - text.c_str() - i + 1)) +
-                               "' is not a character XML allows");
+        failAt(file, line,
+               "the character reference '" + text.substr(i, std::min<std::size_t>(12, end - text.c_str() - i + 1)) +
+                   "' is not a character XML allows");
     }
     if (quote) {
       if (c == quote) quote = 0;

@@ -94,8 +94,8 @@ class NewtonSolver {
   double eta_ = 1.0;  // contraction estimate carried between solves
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
-  double normJ_ = 0;        // max sampled ‖J‖∞ over the coordinate block
-  long normSampled_ = -1;   // stats_.jacobians when it was last sampled
+  double normJ_ = 0;       // max sampled ‖J‖∞ over the coordinate block
+  long normSampled_ = -1;  // stats_.jacobians when it was last sampled
 };
 
 }  // namespace slidebeam
