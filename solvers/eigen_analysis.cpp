@@ -131,13 +131,20 @@ bool EigenAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     throw;
   }
   rc.counters.solverSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The eigensolver cannot be interrupted inside; a signal that came meanwhile ends the
+  // analysis before anything is written (no table without its modes), or between the
+  // series of two modes (the tables are complete, the series written so far are whole).
+  auto stopped = [&] { return rc.stop && rc.stop->load(); };
+  if (stopped()) return false;
   out.referenceState(s);
   if (!out.options().dir.empty()) {
     writeModes(result_, out.options().dir + "/modes.csv");
     writeModeSensors(sys, s, result_, out, out.options().dir + "/mode_sensors.csv");
     if (out.options().vtk && opt_.framesPerPeriod > 0)
-      for (std::size_t k = 0; k < result_.modes.size(); ++k)
+      for (std::size_t k = 0; k < result_.modes.size(); ++k) {
+        if (stopped()) return false;
         writeModeSeries(sys, s, result_.modes[k], static_cast<int>(k + 1), out, opt_.amplitude, opt_.framesPerPeriod);
+      }
   }
   if (rc.progress) rc.progress(1.0, s.t);
   return true;

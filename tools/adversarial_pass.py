@@ -141,6 +141,10 @@ def cases(rng):
     for i in range(3):
         out.append(Case("signals", f"path following #{i}", scene_path=lee,
                         args=["--set", "n=400"], interrupt=0.5 + 0.5 * i))
+    modes = os.path.join(ROOT, "models", "benchmarks", "cantilever_modes.xml")
+    for i in range(3):
+        out.append(Case("signals", f"eigen analysis #{i}", scene_path=modes,
+                        args=["--set", "n=50000", "--set", "modes=30"], interrupt=0.5 + 0.6 * i))
     # 7. The command line.
     cm = os.path.join(ROOT, "models", "benchmarks", "cantilever_tip_load.xml")
     for args in (["--set", "n"], ["--set", "n=1,64"], ["--set", "n=1e400"], ["--set", "zz=1"],

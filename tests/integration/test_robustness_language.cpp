@@ -12,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 #include "tests/support/cli_run.h"
 #include "tests/support/model_run.h"
@@ -176,29 +177,39 @@ TEST(RobustnessLanguage, AFullDiskNeverLeavesAnEmptyOrMisleadingRunJson) {
     if (f.path().extension() == ".vtu") EXPECT_GT(std::filesystem::file_size(f.path()), 2000u) << f.path();
 }
 
-TEST(RobustnessLanguage, InterruptedStaticsEndsInterruptedWithItsLastIncrement) {
-  const std::string dir = test::tempDir("sb-sigstatic");
-  const std::string s = scene(R"(<pointLoad beam="b" xi="1" F2="-5"/><sensor name="tip" beam="b" xi="1" fields="u2"/>
-    <static loadSteps="400000"/>)");
+// Starts `slidebeam run SCENE --out DIR ARGS...`, waits until run.json says "running"
+// plus `delay`, sends SIGINT and returns the exit code (-1 when it did not exit).
+int interruptWhileRunning(const std::string& scene, const std::string& dir, std::vector<std::string> args,
+                          std::chrono::milliseconds delay) {
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
     freopen("/dev/null", "w", stderr);
     freopen("/dev/null", "w", stdout);
     const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam";
-    execl(exe.c_str(), exe.c_str(), "run", s.c_str(), "--out", dir.c_str(), nullptr);
+    std::vector<std::string> a{exe, "run", scene, "--out", dir};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& x : a) argv.push_back(x.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
     _exit(99);
   }
   const auto t0 = std::chrono::steady_clock::now();
   while (test::slurp(dir + "/run.json").find("\"running\"") == std::string::npos &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(delay);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(RobustnessLanguage, InterruptedStaticsEndsInterruptedWithItsLastIncrement) {
+  const std::string dir = test::tempDir("sb-sigstatic");
+  const std::string s = scene(R"(<pointLoad beam="b" xi="1" F2="-5"/><sensor name="tip" beam="b" xi="1" fields="u2"/>
+    <static loadSteps="400000"/>)");
+  EXPECT_EQ(interruptWhileRunning(s, dir, {}, std::chrono::milliseconds(300)), 130);
   const std::string json = test::slurp(dir + "/run.json");
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json;
   // The last row is a converged increment short of the full load: λ < 1, tip finite.
@@ -206,6 +217,16 @@ TEST(RobustnessLanguage, InterruptedStaticsEndsInterruptedWithItsLastIncrement) 
   ASSERT_GE(c.size(), 1u);
   EXPECT_LT(c.col("lambda").back(), 1.0);
   EXPECT_TRUE(std::isfinite(c.col("tip.u2").back()));
+}
+
+TEST(RobustnessLanguage, InterruptedEigenAnalysisEndsInterruptedWithoutPartialTables) {
+  // The eigensolver runs for seconds at 50 000 elements; the signal comes meanwhile.
+  const std::string dir = test::tempDir("sb-sigeigen");
+  EXPECT_EQ(interruptWhileRunning(test::sourcePath("models/benchmarks/cantilever_modes.xml"), dir,
+                                  {"--set", "n=50000", "--set", "modes=30"}, std::chrono::milliseconds(200)),
+            130);
+  EXPECT_NE(test::slurp(dir + "/run.json").find("\"status\": \"interrupted\""), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/modes.csv"));  // no table without its modes
 }
 
 }  // namespace
