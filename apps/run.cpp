@@ -172,6 +172,13 @@ int checkScene(const std::string& path, const Overrides& overrides) {
   try {
     Scene s = loadScene(path, overrides, allTags());
     const System& sys = s.model.system();
+    // The initial state is part of the scene: its checks (joints that meet, guides on
+    // their beam's line, finite initial fields) run here too, with their lines.
+    try {
+      (void)sys.makeState(s.model.startTime());
+    } catch (const InputError& e) {
+      throw s.model.located(e);
+    }
     std::printf("%s: ok (%d unknowns: %d coordinates, %d multipliers; %d driven; %zu sensors; %zu analyses)\n",
                 path.c_str(), sys.nUnknowns(), sys.dofs().nFree(), sys.dofs().nMult(), sys.dofs().nDriven(),
                 s.model.sensors().size(), s.model.analyses().size());
@@ -180,7 +187,7 @@ int checkScene(const std::string& path, const Overrides& overrides) {
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\n", path.c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s\n", path.c_str(), describe(e).c_str());
     return kOtherError;
   }
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <thread>
@@ -118,6 +119,14 @@ TEST(RobustnessLanguage, ErrorsRaisedWhileTheModelIsBuiltKeepTheirLine) {
     <prismaticGuide name="g" beam="s" domain="in" opening="1 0.5" direction="1 0"/>
     <fix beam="s" xi="0" coordinates="u1"/><static/></scene>)")),
                    {"scene.xml:4: <prismaticGuide>", "off the guide's line"});
+  // `check` builds the initial state too: it does not call such a scene ok.
+  const std::string guide = writeScene(R"(<scene>
+    <slidingBeam name="s" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3">
+      <domain name="in" length="1" elements="2"/><domain name="out" length="1" elements="2"/></slidingBeam>
+    <prismaticGuide name="g" beam="s" domain="in" opening="1 0.5" direction="1 0"/>
+    <fix beam="s" xi="0" coordinates="u1"/><static/></scene>)");
+  const std::string cmd = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam check '" + guide + "' 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
 }
 
 TEST(RobustnessLanguage, AStiffnessBeyondDoublePrecisionFailsInsteadOfReportingZero) {
