@@ -1,19 +1,19 @@
 #include "output/energy_account.h"
 
+#include <utility>
+
 #include "core/system.h"
 
 namespace slidebeam {
 
-EnergyAccount::Snapshot EnergyAccount::snapshot(const System& sys, const State& s) const {
-  Snapshot sn;
+void EnergyAccount::snapshot(const System& sys, const State& s, Snapshot& sn) const {
   sn.z = s.z;
   sys.channelResiduals(s.eval(), sn.r);
   sn.rTotal = sn.r[0] + sn.r[1] + sn.r[2] + sn.r[3];
-  return sn;
 }
 
 void EnergyAccount::start(const System& sys, const State& s) {
-  prev_ = snapshot(sys, s);
+  snapshot(sys, s, prev_);
   const ElementEnergy en = sys.energy(s.eval());
   kinetic_ = en.kinetic;
   strain_ = en.strain;
@@ -22,8 +22,9 @@ void EnergyAccount::start(const System& sys, const State& s) {
   started_ = true;
 }
 
-void EnergyAccount::update(const System& sys, const State& s) {
-  Snapshot cur = snapshot(sys, s);
+void EnergyAccount::update(const System& sys, const State& s, bool energies) {
+  snapshot(sys, s, cur_);
+  const Snapshot& cur = cur_;
   const DofMap& d = sys.dofs();
   // Coordinate increments over all coordinate rows (free and driven; not multipliers).
   auto coordWork = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -42,10 +43,12 @@ void EnergyAccount::update(const System& sys, const State& s) {
   for (const auto& dr : d.driven())
     ws += 0.5 * (prev_.rTotal[dr.index] + cur.rTotal[dr.index]) * (cur.z[dr.index] - prev_.z[dr.index]);
   work_[S] += ws;
-  const ElementEnergy en = sys.energy(s.eval());
-  kinetic_ = en.kinetic;
-  strain_ = en.strain;
-  prev_ = std::move(cur);
+  if (energies) {
+    const ElementEnergy en = sys.energy(s.eval());
+    kinetic_ = en.kinetic;
+    strain_ = en.strain;
+  }
+  std::swap(prev_, cur_);
 }
 
 double EnergyAccount::balance() const { return kinetic_ + strain_ - e0_ - (work_[1] + work_[2] + work_[3]); }

@@ -22,8 +22,10 @@ class EnergyAccount {
  public:
   /// Starts the balance at state s (works set to zero).
   void start(const System& sys, const State& s);
-  /// Adds the work done from the previous state to s.
-  void update(const System& sys, const State& s);
+  /// Adds the work done from the previous state to s. The works need every step; the
+  /// kinetic and strain energies (a loop over every element) only where they are read:
+  /// with `energies` false they keep their last values until the next update with true.
+  void update(const System& sys, const State& s, bool energies = true);
 
   double kinetic() const { return kinetic_; }
   double strain() const { return strain_; }
@@ -40,8 +42,8 @@ class EnergyAccount {
     std::array<Eigen::VectorXd, 4> r;  ///< residual of each work channel
     Eigen::VectorXd rTotal;            ///< their sum
   };
-  Snapshot snapshot(const System& sys, const State& s) const;
-  Snapshot prev_;
+  void snapshot(const System& sys, const State& s, Snapshot& into) const;
+  Snapshot prev_, cur_;  // cur_ is scratch: the buffers are reused every step
   double kinetic_ = 0, strain_ = 0, e0_ = 0;
   double work_[4] = {0, 0, 0, 0};
   bool started_ = false;

@@ -103,8 +103,9 @@ bool due(double t, double t0, double every, long& k) {
 }  // namespace
 
 void Output::step(const State& s) {
-  if (needEnergy_) energy_.update(sys_, s);
-  if (due(s.t, t0_, opt_.sensorEvery, rowCount_)) writeRow(s);
+  const bool row = due(s.t, t0_, opt_.sensorEvery, rowCount_);
+  if (needEnergy_) energy_.update(sys_, s, row);  // energies only for the rows written
+  if (row) writeRow(s);
   if (due(s.t, t0_, vtkEvery_, frameCount_)) writeFrame(s);
 }
 

@@ -65,11 +65,16 @@ void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, Newton
       for (int k = J->colPtr[j]; k < J->colPtr[j + 1]; ++k)
         if (J->rowIdx[k] < nq) lostResidual_[J->rowIdx[k]] += J->values[k] * lost_[j];
   // Usually far below the residual just solved for: then there is nothing to check.
-  const bool suspect = lostResidual_.head(nq).cwiseAbs().maxCoeff() > 0.5 * rmax;
-  if (!suspect || !p.residualScale(x, scale_)) return;
+  // Round-off of a converged iterate is also "not far below" a residual at round-off:
+  // it is nothing when far below the model's forces (the largest term of the last
+  // scale evaluated, with a margin of 100 to the threshold below).
+  const double lostMax = lostResidual_.head(nq).cwiseAbs().maxCoeff();
+  if (lostMax <= 0.5 * rmax || lostMax <= 1e-8 * forceScale_) return;
+  if (!p.residualScale(x, scale_)) return;
+  forceScale_ = scale_.head(nq).maxCoeff();
   // Rows where every term is tiny (a free end's moment) sit at the rounding floor of
   // their neighbours' stiffness: what matters is lost force against the model's forces.
-  const double floor = 1e-6 * scale_.head(nq).maxCoeff();
+  const double floor = 1e-6 * forceScale_;
   int worst = -1;
   double ratio = 0;
   for (int i = 0; i < nq; ++i) {

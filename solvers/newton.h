@@ -95,6 +95,7 @@ class NewtonSolver {
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   double normJ_ = 0;       // max sampled ‖J‖∞ over the coordinate block
+  double forceScale_ = 0;  // the largest term of the last residual scale evaluated
   long normSampled_ = -1;  // stats_.jacobians when it was last sampled
 };
 
