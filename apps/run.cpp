@@ -174,11 +174,7 @@ int checkScene(const std::string& path, const Overrides& overrides) {
     const System& sys = s.model.system();
     // The initial state is part of the scene: its checks (joints that meet, guides on
     // their beam's line, finite initial fields) run here too, with their lines.
-    try {
-      (void)sys.makeState(s.model.startTime());
-    } catch (const InputError& e) {
-      throw s.model.located(e);
-    }
+    (void)s.model.initialState();
     std::printf("%s: ok (%d unknowns: %d coordinates, %d multipliers; %d driven; %zu sensors; %zu analyses)\n",
                 path.c_str(), sys.nUnknowns(), sys.dofs().nFree(), sys.dofs().nMult(), sys.dofs().nDriven(),
                 s.model.sensors().size(), s.model.analyses().size());

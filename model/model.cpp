@@ -101,6 +101,15 @@ void Model::finalize() {
   }
 }
 
+State Model::initialState() {
+  finalize();
+  try {
+    return system_->makeState(t0_);
+  } catch (const InputError& e) {
+    throw located(e);
+  }
+}
+
 namespace {
 
 // Forwards an analysis' progress to the observer.
@@ -135,9 +144,9 @@ RunResult Model::run(const RunSettings& settings) {
     opt.allLoadSteps = settings.allLoadSteps;
     opt.keepTable = settings.keepTable;
     out = std::make_unique<Output>(*system_, sensors_, opt);
-    s = system_->makeState(t0_);
+    s = initialState();
   } catch (const InputError& e) {
-    recordFailure(result, FailureKind::Input, located(e).what(), t0_);
+    recordFailure(result, FailureKind::Input, e.what(), t0_);
     return result;
   } catch (const NumericalError& e) {
     recordFailure(result, FailureKind::Numerical, e.what(), std::isnan(e.time()) ? t0_ : e.time());

@@ -145,6 +145,10 @@ class Model {
   /// `e` with the source of the component that raised it in front, when one is known.
   InputError located(const InputError& e) const;
 
+  /// The initial state at startTime(), with every component's checks of it; their input
+  /// errors come back located(). Finalizes first if needed.
+  State initialState();
+
   /// Numbers the coordinates and builds the matrix pattern (run() does it if needed).
   /// Throws InputError for an inconsistent model (located() when its source is known).
   void finalize();

@@ -147,8 +147,7 @@ Scene build(tinyxml2::XMLDocument& doc, const std::string& file, const Overrides
   scene.stem = std::filesystem::path(file).stem().string();
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "scene")
-    throw InputError::atLocation(file + ":" + std::to_string(root ? root->GetLineNum() : 1) +
-                                 ": the root element must be <scene>");
+    failAt(file, root ? root->GetLineNum() : 1, "the root element must be <scene>");
   if (const tinyxml2::XMLElement* second = root->NextSiblingElement())
     failAt(file, second->GetLineNum(),
            "<" + std::string(second->Name()) + "> after </scene>: a scene file holds one <scene> element");
@@ -234,11 +233,8 @@ Scene loadSceneText(const std::string& text, const std::string& fileName, const 
                     const TagRegistry& registry) {
   checkRawText(text, fileName);
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    std::ostringstream os;
-    os << fileName << ":" << doc.ErrorLineNum() << ": malformed XML: " << doc.ErrorStr();
-    throw InputError::atLocation(os.str());
-  }
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    failAt(fileName, doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorStr());
   return build(doc, fileName, overrides, registry);
 }
 

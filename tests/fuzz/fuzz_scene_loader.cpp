@@ -13,8 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     slidebeam::Scene s = slidebeam::loadSceneText(text, "fuzz.xml", {}, slidebeam::allTags());
     // A loaded scene must also give a consistent initial state.
-    slidebeam::State st = s.model.system().makeState(s.model.startTime());
-    (void)st;
+    (void)s.model.initialState();
   } catch (const slidebeam::InputError&) {
   }
   return 0;

@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -146,27 +144,16 @@ TEST(Robustness, NaNInTheResidualIsNeverWrittenAsAResult) {
 
 TEST(Robustness, InterruptedRunFinishesTheStepAndLeavesReadableOutput) {
   const std::string dir = test::tempDir("sb-sig");
-  const pid_t pid = fork();
+  const pid_t pid = test::startSlidebeam({"run", test::sourcePath("models/paper/sliding_spaghetti.xml"), "--out", dir,
+                                          "--set", "dt=2.5e-4", "--set", "tEnd=40"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam";
-    const std::string scene = test::sourcePath("models/paper/sliding_spaghetti.xml");
-    freopen("/dev/null", "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "--out", dir.c_str(), "--set", "dt=2.5e-4", "--set",
-          "tEnd=40", nullptr);
-    _exit(99);
-  }
   // Wait until the run has written a few frames, then interrupt it.
   const auto t0 = std::chrono::steady_clock::now();
   while (!std::filesystem::exists(dir + "/sliding_spaghetti_00002.vtu") &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(test::waitExit(pid), 130);
   std::ifstream j(dir + "/run.json");
   const std::string json((std::istreambuf_iterator<char>(j)), {});
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json;

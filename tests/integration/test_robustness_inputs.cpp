@@ -2,7 +2,6 @@
 // pass, with one regression per class. docs/robustness.md lists them.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -15,15 +14,10 @@
 namespace slidebeam {
 namespace {
 
+using test::beamScene;
 using test::runCli;
 using test::slurp;
 using test::writeScene;
-
-const std::string kBeam =
-    R"(<beam name="b" start="0 0" end="1 0" elements="8" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>
-       <fix beam="b" xi="0" coordinates="u1 u2 theta"/>)";
-
-std::string scene(const std::string& body) { return writeScene("<scene>" + kBeam + body + "</scene>"); }
 
 TEST(RobustnessInputs, InitialStateErrorsAreInputErrorsNotAborts) {
   // Markers that do not meet at t = 0, and an initial field not finite at a node.
@@ -33,18 +27,18 @@ TEST(RobustnessInputs, InitialStateErrorsAreInputErrorsNotAborts) {
   EXPECT_EQ(joint.code, 2) << joint.err;
   EXPECT_NE(joint.err.find("not satisfied at the start"), std::string::npos) << joint.err;
   EXPECT_NE(joint.runJson.find("\"failed\""), std::string::npos) << joint.runJson;
-  const auto field = runCli(scene(R"(<initial beam="b" u2="1/xi"/><dynamic dt="0.01" tEnd="0.02"/>)"));
+  const auto field = runCli(beamScene(R"(<initial beam="b" u2="1/xi"/><dynamic dt="0.01" tEnd="0.02"/>)"));
   EXPECT_EQ(field.code, 2) << field.err;
   EXPECT_NE(field.err.find("initial field"), std::string::npos) << field.err;
 }
 
 TEST(RobustnessInputs, CommasAreNotDecimalSeparators) {
-  const auto r = runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1,5"/><static/>)"));
+  const auto r = runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1,5"/><static/>)"));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("comma is not a decimal separator"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("attribute 'F2'"), std::string::npos) << r.err;
   // ... while commas between function arguments stay valid.
-  const auto ok = runCli(scene(R"x(<pointLoad beam="b" xi="1" F2="-max(1, 2)"/><static/>)x"));
+  const auto ok = runCli(beamScene(R"x(<pointLoad beam="b" xi="1" F2="-max(1, 2)"/><static/>)x"));
   EXPECT_EQ(ok.code, 0) << ok.err;
   const auto set = runCli(test::sourcePath("models/benchmarks/cantilever_tip_load.xml"), "--set n=1,64");
   EXPECT_EQ(set.code, 2) << set.err;
@@ -57,20 +51,22 @@ TEST(RobustnessInputs, RepeatedSetIsRejected) {
 }
 
 TEST(RobustnessInputs, TEndNotAWholeNumberOfStepsEndsExactlyAtTEnd) {
-  const auto r = runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1"/><sensor name="tip" beam="b" xi="1" fields="u2"/>
+  const auto r =
+      runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1"/><sensor name="tip" beam="b" xi="1" fields="u2"/>
     <dynamic dt="0.003" tEnd="0.01"/>)"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto t = test::readCsv(r.dir + "/sensors.csv").col("t");
   EXPECT_DOUBLE_EQ(t.back(), 0.01);
   EXPECT_NEAR(t[t.size() - 2], 0.009, 1e-12);  // three whole steps, then one of 0.001
-  const auto big = runCli(scene(R"(<sensor name="tip" beam="b" xi="1" fields="u2"/><dynamic dt="1" tEnd="0.25"/>)"));
+  const auto big =
+      runCli(beamScene(R"(<sensor name="tip" beam="b" xi="1" fields="u2"/><dynamic dt="1" tEnd="0.25"/>)"));
   ASSERT_EQ(big.code, 0) << big.err;
   EXPECT_DOUBLE_EQ(test::readCsv(big.dir + "/sensors.csv").col("t").back(), 0.25);
 }
 
 TEST(RobustnessInputs, TinyOutputIntervalsDoNotHang) {
   const auto start = std::chrono::steady_clock::now();
-  const auto r = runCli(scene(R"(<sensor name="tip" beam="b" xi="1" fields="u2"/>
+  const auto r = runCli(beamScene(R"(<sensor name="tip" beam="b" xi="1" fields="u2"/>
     <dynamic dt="0.01" tEnd="0.1"/><output sensorEvery="1e-300" vtkEvery="1e-300"/>)"));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 60.0);
@@ -78,13 +74,14 @@ TEST(RobustnessInputs, TinyOutputIntervalsDoNotHang) {
 }
 
 TEST(RobustnessInputs, SensorNamesCannotBreakTheCsvHeader) {
-  const auto r = runCli(scene(R"(<sensor name="a,b" beam="b" xi="1" fields="u2"/><static/>)"));
+  const auto r = runCli(beamScene(R"(<sensor name="a,b" beam="b" xi="1" fields="u2"/><static/>)"));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("letters, digits"), std::string::npos) << r.err;
 }
 
 TEST(RobustnessInputs, SceneFileNamesAreEscapedInTheSeries) {
-  const std::string p = writeScene("<scene>" + kBeam + R"(<dynamic dt="0.01" tEnd="0.02"/></scene>)", "a&b\"<c.xml");
+  const std::string p =
+      writeScene("<scene>" + test::kClampedBeam + R"(<dynamic dt="0.01" tEnd="0.02"/></scene>)", "a&b\"<c.xml");
   const auto r = runCli(p);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string pvd = slurp(r.dir + "/a&b\"<c.pvd");
@@ -102,7 +99,7 @@ TEST(RobustnessInputs, AMisalignedGuideIsRejected) {
 }
 
 TEST(RobustnessInputs, ASecondOutputElementIsRejected) {
-  const auto r = runCli(scene(R"(<static/><output vtk="0"/><output vtkEvery="0.1"/>)"));
+  const auto r = runCli(beamScene(R"(<static/><output vtk="0"/><output vtkEvery="0.1"/>)"));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("a second <output>"), std::string::npos) << r.err;
 }
@@ -134,24 +131,19 @@ TEST(RobustnessInputs, TwoRunsIntoOneDirectoryAreRefused) {
   const std::string dir = test::tempDir("sb-lock");
   const std::string model = test::sourcePath("models/paper/sliding_spaghetti.xml");
   const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam";
-  const pid_t pid = fork();
+  const pid_t pid = test::startSlidebeam({"run", model, "--out", dir, "--quiet", "--set", "tEnd=2"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl(exe.c_str(), exe.c_str(), "run", model.c_str(), "--out", dir.c_str(), "--quiet", "--set", "tEnd=2", nullptr);
-    _exit(127);
-  }
   for (int w = 0; w < 400 && !std::filesystem::exists(dir + "/run.json"); ++w)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   const int second =
       WEXITSTATUS(std::system((exe + " run " + model + " --quiet --out " + dir + " 2> /dev/null").c_str()));
   kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  test::waitExit(pid);
   EXPECT_EQ(second, 2);
 }
 
 TEST(RobustnessInputs, StaleFramesOfAnEarlierRunAreRemoved) {
-  const std::string p2 = writeScene("<scene><parameter name=\"tEnd\" value=\"0.2\"/>" + kBeam +
+  const std::string p2 = writeScene("<scene><parameter name=\"tEnd\" value=\"0.2\"/>" + test::kClampedBeam +
                                     R"(<dynamic dt="0.01" tEnd="tEnd"/><output vtkEvery="0"/></scene>)");
   const std::string dir = test::tempDir("sb-stale");
   const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam run " + p2 + " --quiet --out " + dir;

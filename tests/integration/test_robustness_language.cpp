@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,14 +20,9 @@
 namespace slidebeam {
 namespace {
 
+using test::beamScene;
 using test::runCli;
 using test::writeScene;
-
-const std::string kBeam =
-    R"(<beam name="b" start="0 0" end="1 0" elements="8" EA="1e4" GA="1e4" EI="1" rhoA="1" rhoI="1e-3"/>
-       <fix beam="b" xi="0" coordinates="u1 u2 theta"/>)";
-
-std::string scene(const std::string& body) { return writeScene("<scene>" + kBeam + body + "</scene>"); }
 
 // Exit code 2 and every fragment in the message.
 void expectInputError(const test::CliResult& r, const std::vector<std::string>& fragments) {
@@ -38,27 +32,27 @@ void expectInputError(const test::CliResult& r, const std::vector<std::string>& 
 
 TEST(RobustnessLanguage, LeafTagsRejectChildrenAndText) {
   // Every leaf tag, not one: finish() rejects children nobody asked for.
-  expectInputError(runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1"><scale value="2"/></pointLoad><static/>)")),
+  expectInputError(runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1"><scale value="2"/></pointLoad><static/>)")),
                    {"scene.xml:2: <scale>", "<pointLoad> takes no child elements"});
-  expectInputError(runCli(scene(R"(<static><dynamic dt="1" tEnd="2"/></static>)")), {"<static> takes no child"});
-  expectInputError(runCli(scene(R"(<sensor name="s" beam="b" xi="1" fields="u2"><x/></sensor><static/>)")),
+  expectInputError(runCli(beamScene(R"(<static><dynamic dt="1" tEnd="2"/></static>)")), {"<static> takes no child"});
+  expectInputError(runCli(beamScene(R"(<sensor name="s" beam="b" xi="1" fields="u2"><x/></sensor><static/>)")),
                    {"<sensor> takes no child"});
-  expectInputError(runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1">2</pointLoad><static/>)")),
+  expectInputError(runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1">2</pointLoad><static/>)")),
                    {"text inside <pointLoad> has no meaning ('2')"});
   expectInputError(runCli(writeScene("<scene>stray<static/></scene>")), {"text inside <scene>"});
   // Whitespace and comments stay fine.
-  EXPECT_EQ(runCli(scene("<!-- a note -->\n  <static>  </static>")).code, 0);
+  EXPECT_EQ(runCli(beamScene("<!-- a note -->\n  <static>  </static>")).code, 0);
 }
 
 TEST(RobustnessLanguage, ForbiddenCharactersAreRejectedBeforeParsing) {
   // tinyxml2 decodes &#0; into a NUL that would cut the attribute short.
-  expectInputError(runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1&#0;5"/><static/>)")),
+  expectInputError(runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1&#0;5"/><static/>)")),
                    {"scene.xml:2:", "'&#0;' is not a character XML allows"});
-  expectInputError(runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1&#x1;"/><static/>)")), {"'&#x1;'"});
-  expectInputError(runCli(scene("<pointLoad beam=\"b\" xi=\"1\" F2=\"-1\x01\"/><static/>")),
+  expectInputError(runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1&#x1;"/><static/>)")), {"'&#x1;'"});
+  expectInputError(runCli(beamScene("<pointLoad beam=\"b\" xi=\"1\" F2=\"-1\x01\"/><static/>")),
                    {"control character 0x01"});
   // Allowed references still work.
-  EXPECT_EQ(runCli(scene(R"(<pointLoad beam="b" xi="1" F2="-1&#x20;"/><static/>)")).code, 0);
+  EXPECT_EQ(runCli(beamScene(R"(<pointLoad beam="b" xi="1" F2="-1&#x20;"/><static/>)")).code, 0);
 }
 
 TEST(RobustnessLanguage, ASecondSceneElementIsRejected) {
@@ -68,17 +62,17 @@ TEST(RobustnessLanguage, ASecondSceneElementIsRejected) {
 
 TEST(RobustnessLanguage, TimeFunctionArgumentsAreCheckedWhenRead) {
   // Times that decrease anywhere in the list, not only where the run would reach.
-  expectInputError(runCli(scene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="piecewise(t, 0, 0, 5, 1, 2, 0)"/>
+  expectInputError(runCli(beamScene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="piecewise(t, 0, 0, 5, 1, 2, 0)"/>
     <dynamic dt="0.01" tEnd="0.02"/>)x")),
                    {"attribute 'scale'", "the times must not decrease (time 3 is 2, after 5)"});
-  expectInputError(runCli(scene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="ramp(t, 1, 0.5)"/>
+  expectInputError(runCli(beamScene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="ramp(t, 1, 0.5)"/>
     <dynamic dt="0.01" tEnd="0.02"/>)x")),
                    {"ramp(t, t0, t1) needs t1 > t0"});
-  expectInputError(runCli(scene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="cosramp(t, 1, 1)"/>
+  expectInputError(runCli(beamScene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="cosramp(t, 1, 1)"/>
     <dynamic dt="0.01" tEnd="0.02"/>)x")),
                    {"cosramp"});
   // Equal times are a jump and stay valid.
-  EXPECT_EQ(runCli(scene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="piecewise(t, 0, 0, 0.01, 0, 0.01, 1)"/>
+  EXPECT_EQ(runCli(beamScene(R"x(<pointLoad beam="b" xi="1" F2="-1" scale="piecewise(t, 0, 0, 0.01, 0, 0.01, 1)"/>
     <dynamic dt="0.01" tEnd="0.02"/>)x"))
                 .code,
             0);
@@ -87,21 +81,21 @@ TEST(RobustnessLanguage, TimeFunctionArgumentsAreCheckedWhenRead) {
 TEST(RobustnessLanguage, UnboundedRatesAtTheStartAreNamedNotMisreported) {
   // sqrt(t) is defined from t = 0 on and its rate is infinite there: the message says so
   // (before, central differences reached t = -0.002 and reported that).
-  expectInputError(runCli(scene(R"x(<prescribe beam="b" xi="1" coordinate="u2" value="0.01*sqrt(t)"/>
+  expectInputError(runCli(beamScene(R"x(<prescribe beam="b" xi="1" coordinate="u2" value="0.01*sqrt(t)"/>
     <dynamic dt="0.01" tEnd="0.02"/>)x")),
                    {"attribute 'value'", "not defined before t = 0", "not bounded"});
-  expectInputError(runCli(scene(R"x(<prescribe beam="b" xi="1" coordinate="u2" value="0.01*t^1.5"/>
+  expectInputError(runCli(beamScene(R"x(<prescribe beam="b" xi="1" coordinate="u2" value="0.01*t^1.5"/>
     <dynamic dt="0.01" tEnd="0.02"/>)x")),
                    {"not bounded"});  // its acceleration is unbounded at 0
   // Defined only from t = 0 on, with bounded rate and acceleration: it runs.
-  const auto r = runCli(scene(R"x(<prescribe beam="b" xi="1" coordinate="u2" value="0.01*t^2.5"/>
+  const auto r = runCli(beamScene(R"x(<prescribe beam="b" xi="1" coordinate="u2" value="0.01*t^2.5"/>
     <sensor name="tip" beam="b" xi="1" fields="u2"/><dynamic dt="0.01" tEnd="0.02"/>)x"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NEAR(test::readCsv(r.dir + "/sensors.csv").col("tip.u2").back(), 0.01 * std::pow(0.02, 2.5), 1e-15);
 }
 
 TEST(RobustnessLanguage, RatesOfAConstantValueAreRejected) {
-  expectInputError(runCli(scene(R"(<prescribe beam="b" xi="1" coordinate="u2" value="0.1" velocity="1"/>
+  expectInputError(runCli(beamScene(R"(<prescribe beam="b" xi="1" coordinate="u2" value="0.1" velocity="1"/>
     <dynamic dt="0.01" tEnd="0.02"/>)")),
                    {"'0.1' does not depend on t, so its velocity cannot be given"});
 }
@@ -109,7 +103,7 @@ TEST(RobustnessLanguage, RatesOfAConstantValueAreRejected) {
 TEST(RobustnessLanguage, ErrorsRaisedWhileTheModelIsBuiltKeepTheirLine) {
   // The second <fix> is refused when the coordinates are numbered, after every tag was
   // read: the message still names its line.
-  expectInputError(runCli(scene(R"(
+  expectInputError(runCli(beamScene(R"(
     <fix name="again" beam="b" xi="0" coordinates="u2"/><static/>)")),
                    {"scene.xml:3: <fix>", "'again'", "already prescribed"});
   // The same for checks of the initial state (a guide off its beam's line).
@@ -152,20 +146,11 @@ TEST(RobustnessLanguage, AStiffnessBeyondDoublePrecisionFailsInsteadOfReportingZ
 // Runs `slidebeam run` in a child whose files may grow to `limit` bytes, with SIGXFSZ
 // ignored so that writes fail with an error as on a full disk.
 int runWithFileSizeLimit(const std::string& scene, const std::string& dir, rlim_t limit) {
-  const pid_t pid = fork();
-  if (pid == 0) {
+  return test::waitExit(test::startSlidebeam({"run", scene, "--quiet", "--out", dir}, [limit] {
     std::signal(SIGXFSZ, SIG_IGN);
     const rlimit lim{limit, limit};
     setrlimit(RLIMIT_FSIZE, &lim);
-    freopen("/dev/null", "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam";
-    execl(exe.c_str(), exe.c_str(), "run", scene.c_str(), "--quiet", "--out", dir.c_str(), nullptr);
-    _exit(99);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }));
 }
 
 TEST(RobustnessLanguage, AFullDiskNeverLeavesAnEmptyOrMisleadingRunJson) {
@@ -187,36 +172,25 @@ TEST(RobustnessLanguage, AFullDiskNeverLeavesAnEmptyOrMisleadingRunJson) {
 }
 
 // Starts `slidebeam run SCENE --out DIR ARGS...`, waits until run.json says "running"
-// plus `delay`, sends SIGINT and returns the exit code (-1 when it did not exit).
-int interruptWhileRunning(const std::string& scene, const std::string& dir, std::vector<std::string> args,
+// plus `delay`, sends SIGINT and returns the exit code.
+int interruptWhileRunning(const std::string& scene, const std::string& dir, const std::vector<std::string>& args,
                           std::chrono::milliseconds delay) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    freopen("/dev/null", "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    const std::string exe = std::string(SLIDEBEAM_BINARY_DIR) + "/slidebeam";
-    std::vector<std::string> a{exe, "run", scene, "--out", dir};
-    a.insert(a.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& x : a) argv.push_back(x.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(99);
-  }
+  std::vector<std::string> a{"run", scene, "--out", dir};
+  a.insert(a.end(), args.begin(), args.end());
+  const pid_t pid = test::startSlidebeam(a);
   const auto t0 = std::chrono::steady_clock::now();
   while (test::slurp(dir + "/run.json").find("\"running\"") == std::string::npos &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::this_thread::sleep_for(delay);
   kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::waitExit(pid);
 }
 
 TEST(RobustnessLanguage, InterruptedStaticsEndsInterruptedWithItsLastIncrement) {
   const std::string dir = test::tempDir("sb-sigstatic");
-  const std::string s = scene(R"(<pointLoad beam="b" xi="1" F2="-5"/><sensor name="tip" beam="b" xi="1" fields="u2"/>
+  const std::string s =
+      beamScene(R"(<pointLoad beam="b" xi="1" F2="-5"/><sensor name="tip" beam="b" xi="1" fields="u2"/>
     <static loadSteps="400000"/>)");
   EXPECT_EQ(interruptWhileRunning(s, dir, {}, std::chrono::milliseconds(300)), 130);
   const std::string json = test::slurp(dir + "/run.json");
