@@ -27,10 +27,39 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
     analyzed_ = true;
   }
   linear_->factorize(J);
+  equationScales(J, p.numCoordinates());
   ++stats_.jacobians;
   haveMatrix_ = true;
   fresh_ = true;
   refreshNext_ = false;
+}
+
+void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
+  // |J| over the coordinate columns, kept with the factorization it belongs to.
+  absJ_.n = std::min(nq, J.n);
+  absJ_.colPtr.assign(J.colPtr.begin(), J.colPtr.begin() + absJ_.n + 1);
+  absJ_.rowIdx.assign(J.rowIdx.begin(), J.rowIdx.begin() + J.colPtr[absJ_.n]);
+  absJ_.values.resize(absJ_.rowIdx.size());
+  for (std::size_t k = 0; k < absJ_.values.size(); ++k) absJ_.values[k] = std::abs(J.values[k]);
+  rows_ = J.n;
+}
+
+double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
+  if (rows_ != r.size()) return std::numeric_limits<double>::infinity();
+  // (T-57): R_i = Σ_j |J_ij| w_j with the weights of the increment norm at x, the
+  // residual of row i that coordinate errors of the tolerated size produce at most.
+  eqScale_.setZero(rows_);
+  for (int j = 0; j < absJ_.n; ++j) {
+    const double w = opt_.atol + opt_.rtol * std::abs(x[j]);
+    for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
+  }
+  double m = 0;
+  for (int i = 0; i < r.size(); ++i) {
+    if (r[i] == 0.0) continue;
+    if (!(eqScale_[i] > 0)) return std::numeric_limits<double>::infinity();
+    m = std::max(m, std::abs(r[i]) / eqScale_[i]);
+  }
+  return m;
 }
 
 void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail) {
@@ -117,16 +146,29 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
     }
     double prev = 0;
     double eta = (attempt == 0 && opt_.trustPreviousRate) ? std::pow(std::max(eta_, 1e-8), 0.8) : 1.0;
+    // γ of earlier solves, decaying: a calibration that is not renewed loosens slowly.
+    double gammaStep = attempt == 0 ? 0.5 * gamma_ : 0.0;
     bool restart = false;
     for (int it = 1; it <= opt_.maxIterations && !restart; ++it) {
       p.residual(x, r_);
       ++stats_.residuals;
-      ++stats_.iterations;
       fail.iterations = it;
+      // Residual test (T-57): the increment this residual would cause is estimated as
+      // γ ρ, with γ the largest ratio ‖Δ‖/ρ seen; when that is a tenth of the tolerance,
+      // x is accepted as it is, without solving for that increment.
+      const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
+      if (opt_.residualTest && it > 1 && (rho == 0.0 || (gammaStep > 0 && gammaStep * rho <= opt_.residualSafety))) {
+        eta_ = eta;
+        gamma_ = gammaStep;
+        return;
+      }
       if (!opt_.modified && it > 1) refresh(p, x);
       dx_ = -r_;
       linear_->solve(dx_.data());
+      ++stats_.iterations;
       const double n = norm(dx_, x, nq);
+      if (opt_.residualTest && rho > 0 && std::isfinite(rho) && std::isfinite(n))
+        gammaStep = std::max(gammaStep, n / rho);
       if (debug) {
         int worst = 0;
         double wv = 0;
@@ -183,9 +225,10 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       if (eta * n <= 1.0 || n <= 1e-3) {
         applyResolved(p, x, fail);
         eta_ = eta;
+        gamma_ = gammaStep;
         return;
       }
-      x += dx_;
+      applyResolved(p, x, fail);  // an iterate the residual test may accept
       prev = n;
     }
     if (!restart) {

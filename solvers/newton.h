@@ -8,6 +8,15 @@
 // is estimated as θ/(1−θ)‖Δ_k‖ (Hairer & Wanner, Solving ODEs II, §IV.8); the iterate
 // is accepted when that estimate is ≤ 1. The residual is also required to be finite.
 //
+// Residual and increment together (docs/theory.md (T-57)): each equation i is scaled by
+// R_i = Σ_j |J_ij| w_j, the residual that coordinate errors of the tolerated size w_j =
+// atol + rtol|x_j| cause in it (a force [N], moment [N m] or constraint row [m], the same
+// rule for every component), and ρ = max_i |r_i|/R_i. Every solve gives a sample of the
+// amplification γ = ‖Δ‖/ρ; an iterate with γρ ≤ 0.1 (γ the largest sample of this solve,
+// or half that of the last) would get an increment of a tenth of the tolerance and is
+// accepted without solving for it. On a linear problem with a current matrix that is one solve
+// per step. NewtonStats::iterations counts solves (corrections), residuals evaluations.
+//
 // An accepted correction that the coordinates cannot represent (x + Δ rounds back to
 // x) leaves the residual J·(the lost part) unbalanced: with a stiffness so large that its
 // deflection is below the precision of the coordinates (a spring of k = 1e18 under a
@@ -55,6 +64,12 @@ struct NewtonOptions {
   /// Accept after the first iteration when (previous θ)·‖Δ₁‖ ≤ 1, as in RADAU5; apt for
   /// time steps, not for load steps (whose first increments vary a lot).
   bool trustPreviousRate = true;
+  /// Also accept an iterate whose scaled residual predicts an increment within tolerance
+  /// (T-57), without solving for it.
+  bool residualTest = true;
+  /// The residual test accepts when γρ ≤ residualSafety: 0.1 keeps the dynamic spaghetti
+  /// as close to a run at tol = 1e-13 as the increment test alone (docs/performance.md).
+  double residualSafety = 0.1;
 };
 
 /// The weighted increment norm (T-35) over the first nq (coordinate) entries; NaN when
@@ -85,13 +100,22 @@ class NewtonSolver {
  private:
   double norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const;
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
+  /// Keeps |J| over the coordinate columns of the iteration matrix for (T-57).
+  void equationScales(const CscMatrix& J, int nq);
+  /// ρ = max_i |r_i| / R_i(x) (T-57); +∞ before any matrix or for a residual in a row of
+  /// zero scale.
+  double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x);
   /// Applies the accepted increment and throws ConvergenceError when what rounding lost
   /// of it leaves an equation out of balance (see the header comment).
   void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
-  double eta_ = 1.0;  // contraction estimate carried between solves
+  double eta_ = 1.0;         // contraction estimate carried between solves
+  double gamma_ = 0.0;       // largest ‖Δ‖/ρ seen (T-57), carried between solves
+  CscMatrix absJ_;           // |J| of the current factorization, coordinate columns
+  int rows_ = -1;            // rows of that matrix
+  Eigen::VectorXd eqScale_;  // R of (T-57)
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   double normJ_ = 0;       // max sampled ‖J‖∞ over the coordinate block

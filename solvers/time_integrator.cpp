@@ -51,11 +51,24 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   void pseudoAcceleration(Eigen::VectorXd& a) const {
     for (int i = 0; i < nf_; ++i) a[i] = (x_.z[i] - p_[i]) * ca_;
   }
-  /// Predictor a_{n+1} = a_n: q = p + h²β a_n; multipliers held.
-  void initialGuess(Eigen::VectorXd& x) const {
+  /// Predictor (T-56): a_{n+1} = c a_n, q = p + c h²β a_n, c ∈ [−1, 1]; multipliers held.
+  void initialGuess(double c, Eigen::VectorXd& x) const {
     x.resize(nu_);
-    for (int i = 0; i < nf_; ++i) x[i] = p_[i] + (*guessA_)[i] / ca_;
+    for (int i = 0; i < nf_; ++i) x[i] = p_[i] + c * (*guessA_)[i] / ca_;
     for (int i = nf_; i < nu_; ++i) x[i] = x_.z[i] / scale_;
+  }
+  /// The weight c of (T-56) for the next step: 1 (extrapolate a_n) when the least-squares
+  /// weight that would have predicted the converged coordinates x best, in the weights of
+  /// the increment norm (T-35), is ≥ 0, else −1 (a_n pointed the wrong way).
+  double bestPredictorWeight(const Eigen::VectorXd& x, const NewtonOptions& o) const {
+    double num = 0, den = 0;
+    for (int i = 0; i < nf_; ++i) {
+      const double w = 1.0 / (o.atol + o.rtol * std::abs(x[i]));
+      const double d = (*guessA_)[i] / ca_ * w;
+      num += (x[i] - p_[i]) * w * d;
+      den += d * d;
+    }
+    return num >= 0 || den == 0 ? 1.0 : -1.0;
   }
   void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
     setState(x);
@@ -121,6 +134,7 @@ void TimeIntegrator::initialize(State& s) {
   makeVelocitiesConsistent(sys_, s);
   solveInitialAccelerations(sys_, s, opt_.linear);
   acc_ = s.zdd.head(sys_.dofs().nFree());
+  predictorWeight_ = -1.0;  // (T-56): the start-up acceleration is not extrapolated
   sys_.checkState(s.eval());
 }
 
@@ -131,7 +145,7 @@ void TimeIntegrator::tryStep(State& s, double h) {
   }
   StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_, work_);
   Eigen::VectorXd& x = guess_;
-  p.initialGuess(x);
+  p.initialGuess(predictorWeight_, x);
   try {
     newton_.solve(p, x);
   } catch (const SingularMatrixError& e) {
@@ -145,6 +159,7 @@ void TimeIntegrator::tryStep(State& s, double h) {
     if (e.record().worstIndex >= 0) os << " at " << sys_.dofs().label(e.record().worstIndex);
     throw ConvergenceError(os.str(), e.record(), s.t + h);
   }
+  predictorWeight_ = p.bestPredictorWeight(x, opt_.newton);
   p.setState(x);
   State& n = p.state();
   if (!n.z.allFinite() || !n.zd.allFinite() || !n.zdd.allFinite()) {
@@ -171,6 +186,7 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
   }
   s = saved;
   acc_ = savedAcc;
+  predictorWeight_ = -1.0;  // retry from the predictor that does not extrapolate a_n
   ++stats_.halvings;
   advance(s, h / 2, depth + 1);
   advance(s, h / 2, depth + 1);

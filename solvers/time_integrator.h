@@ -8,6 +8,9 @@
 // γ = ½ is the trapezoidal rule (Newmark's average acceleration) of the paper.
 // Constraint rows and multipliers are scaled by 1/(βh²) for conditioning (Bottasso,
 // Bauchau & Cardona 2007); results are unchanged by it.
+// The predictor of each step extrapolates the pseudo-acceleration with the weight that
+// would have served the previous step best (docs/theory.md (T-56)): a_n on smooth
+// motion, none where a shock rings at the element scale.
 #pragma once
 #include <atomic>
 #include <functional>
@@ -61,8 +64,9 @@ class TimeIntegrator {
   System& sys_;
   IntegratorOptions opt_;
   double am_ = 0, af_ = 0, beta_ = 0.25, gamma_ = 0.5;
-  Eigen::VectorXd acc_;  // pseudo-accelerations a_n of the free coordinates
-  State work_;           // the state being iterated on (kept to avoid allocations)
+  Eigen::VectorXd acc_;            // pseudo-accelerations a_n of the free coordinates
+  double predictorWeight_ = -1.0;  // c of the predictor (T-56), from the last step
+  State work_;                     // the state being iterated on (kept to avoid allocations)
   Eigen::VectorXd guess_;
   NewtonSolver newton_;
   mutable IntegratorStats stats_;

@@ -32,6 +32,27 @@ TEST(AxialRodSbf, AgreesWithGebtAndTheDifferenceShrinksUnderRefinement) {
   EXPECT_LT(diff[2], 2.5e-4);
 }
 
+TEST(AxialRodSbf, FineMeshesStartUnderTheSuddenLoadWithoutHalving) {
+  // Issue 15: at n ≥ 8192 the first step diverged, because the predictor extrapolated the
+  // start-up acceleration of the tip node (∝ n) over the step (docs/theory.md §T-8.6).
+  // The first 40 steps at n = 16384 must now run with no halving and agree with GEBT on
+  // the same mesh, as at every coarser n.
+  auto run = [](const char* model) {
+    Scene sc = test::loadModel(model, {{"n", "16384"}, {"tEnd", "0.04"}});
+    const RunResult r = sc.model.run();
+    EXPECT_TRUE(r.ok()) << model << ": " << r.reason;
+    EXPECT_EQ(r.counters.halvings, 0) << model;
+    return r.sensors.column("tip.u1");
+  };
+  const auto s = run("models/paper/axial_rod_sbf.xml"), g = run("models/paper/axial_rod_gebt.xml");
+  ASSERT_EQ(s.size(), g.size());
+  const double d = maxDiff(s, g), tip = std::abs(g.back());
+  std::printf("[table] axial rod n=16384 to t=0.04: max |u_SBF - u_GEBT| at the tip %.3e (tip moved %.3e m)\n", d, tip);
+  // Measured 1.8e-8 m of 1e-2 m: before the waves reach the sections the formulations
+  // differ only by Newton's tolerance per step; 1e-6 m is 1e-4 of the tip motion.
+  EXPECT_LT(d, 1e-6);
+}
+
 TEST(AxialRodSbf, SpatiallyFixedSectionsFollowTheExactSolution) {
   const auto c = test::runModel("models/paper/axial_rod_sbf.xml", {{"n", "256"}});
   const auto t = c.col("t");

@@ -86,6 +86,42 @@ TEST(Newton, FullNewtonConvergesQuadratically) {
   EXPECT_EQ(s.stats().jacobians, s.stats().iterations);  // a fresh matrix every iteration
 }
 
+TEST(Newton, TheResidualTestEndsALinearProblemAfterOneSolve) {
+  // c = 0: r = A x − b is linear, and one solve with the exact matrix leaves a residual at
+  // round-off, which (T-57) accepts without a second, confirming solve.
+  CubicProblem p(50, 0.0, 1.0);
+  NewtonOptions o;
+  o.trustPreviousRate = false;  // no rate from earlier solves: the first increment alone decides nothing
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(50);
+  s.solve(p, x);
+  EXPECT_EQ(s.stats().iterations, 1) << "solves";
+  EXPECT_EQ(s.stats().residuals, 2) << "the second residual is the test";
+  o.residualTest = false;
+  NewtonSolver without(o, LinearSolverKind::Klu);
+  x.setZero();
+  without.solve(p, x);
+  EXPECT_EQ(without.stats().iterations, 2) << "the increment test needs a second increment";
+}
+
+TEST(Newton, TheResidualTestAcceptsOnlyIteratesWithinTheTolerance) {
+  // Nonlinear (x ≈ 0.5, 3c x² ≈ 0.07 at the solution) and ill-conditioned (the string's stiffness,
+  // condition ≈ 200): the residual test must not accept a residual that looks small in
+  // force but hides a coordinate error above tolerance.
+  CubicProblem ref(20, 0.1, 0.01);
+  const Eigen::VectorXd xs = solveTightly(ref);
+  for (bool modified : {false, true}) {
+    CubicProblem p(20, 0.1, 0.01);
+    NewtonOptions o;
+    o.modified = modified;
+    o.rtol = o.atol = 1e-8;
+    NewtonSolver s(o, LinearSolverKind::Klu);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
+    s.solve(p, x);
+    for (int i = 0; i < 20; ++i) EXPECT_LT(std::abs(x[i] - xs[i]), 1e-8 * (1 + std::abs(xs[i]))) << i;
+  }
+}
+
 TEST(Newton, ModifiedNewtonReusesTheMatrixAcrossSolvesWhileItContracts) {
   NewtonOptions o;  // modified, refreshRate 0.02
   NewtonSolver s(o, LinearSolverKind::Klu);

@@ -54,6 +54,10 @@ class OscillatorTest : public ::testing::Test {
     o.dt = h;
     o.rhoInf = rhoInf;
     o.newton.rtol = o.newton.atol = 1e-14;
+    // The fits below read the scheme's recurrence from 12 steps, which needs every step
+    // solved to round-off: the residual test (T-57) accepts at a tenth of the tolerance,
+    // which the cube-root sensitivity of the triple root at ωh → ∞ shows (0.36 for 0.3).
+    o.newton.residualTest = false;
     return o;
   }
   Model m_;
