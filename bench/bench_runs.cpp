@@ -1,8 +1,7 @@
-// Whole runs: the dynamic spaghetti (600 elements, static state, then 8000 steps) and
-// the axial rod with SBF and GEBT side by side. The reported time is the solver time
-// (analysis loops without output); counters give per-step figures. The spaghetti run
-// also checks that its tip at t = 4 s still equals the value computed before the
-// performance work, to within the Newton tolerance.
+// Whole runs: the dynamic spaghetti (600 elements, static state, then 8000 steps), the
+// axial rod with SBF and GEBT side by side, and the cantilever under sudden gravity. The reported time is the solver
+// time (analysis loops without output); counters give per-step figures. The spaghetti run also checks that its tip at t
+// = 4 s still equals the value computed before the performance work, to within the Newton tolerance.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -64,6 +63,16 @@ void BM_AxialRodGEBT(benchmark::State& st) { rod(st, "models/paper/axial_rod_geb
 void BM_AxialRodSBF(benchmark::State& st) { rod(st, "models/paper/axial_rod_sbf.xml"); }
 BENCHMARK(BM_AxialRodGEBT)->Arg(8)->Arg(256)->Arg(4096)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_AxialRodSBF)->Arg(8)->Arg(256)->Arg(4096)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The 600-element cantilever under sudden gravity of issue 15 (8000 steps).
+void BM_CantileverSuddenGravity(benchmark::State& st) {
+  for (auto _ : st) {
+    Scene sc = load("models/benchmarks/cantilever_sudden_gravity.xml");
+    RunCounters c;
+    report(st, c, run(sc, &c));
+  }
+}
+BENCHMARK(BM_CantileverSuddenGravity)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace slidebeam::bench

@@ -51,5 +51,26 @@ TEST_P(CantileverLoad, ConvergesQuadraticallyToTheElastica) {
 
 INSTANTIATE_TEST_SUITE_P(Loads, CantileverLoad, ::testing::Values(1.0, 2.0, 10.0));
 
+TEST(CantileverSuddenGravity, ConservesEnergyAndConvergesAtSecondOrderInTime) {
+  // models/benchmarks/cantilever_sudden_gravity.xml (issue 15) to t = 0.5 s: with ρ∞ = 1
+  // nothing is dissipated, so the work of gravity equals kinetic plus strain energy, and
+  // the tip converges at second order when the step is halved.
+  std::vector<double> tip;
+  for (const char* dt : {"5e-4", "2.5e-4", "1.25e-4"}) {
+    const auto c = test::runModel("models/benchmarks/cantilever_sudden_gravity.xml", {{"tEnd", "0.5"}, {"dt", dt}});
+    const auto balance = c.col("energy.balance"), work = c.col("energy.work_load");
+    double worst = 0;
+    for (double b : balance) worst = std::max(worst, std::abs(b));
+    // Measured 1.3e-7 J of 89 J at dt = 5e-4: Newton's tolerance per step, not the scheme.
+    EXPECT_LT(worst, 1e-7 * work.back()) << "dt " << dt;
+    tip.push_back(c.col("tip.u2").back());
+  }
+  const double e1 = std::abs(tip[0] - tip[1]), e2 = std::abs(tip[1] - tip[2]);
+  std::printf("[table] cantilever sudden gravity tip u2(0.5 s) = %.9f m; step halvings change it by %.2e, %.2e\n",
+              tip[2], e1, e2);
+  EXPECT_GT(e1 / e2, 3.0) << "second order: 4";
+  EXPECT_LT(e1, 1e-6);
+}
+
 }  // namespace
 }  // namespace slidebeam
