@@ -96,7 +96,7 @@ void pathTag(const Tag& t, SceneBuilder& b, const std::string& control) {
            "maxPathLength or maxIncrements");
   o.detectCritical = t.flag("detect", true);
   newtonOptions(t, o.newton);
-  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"auto", "klu", "umfpack", "banded"}, "auto"));
   b.model().addAnalysis(std::make_unique<PathFollowingAnalysis>(o));
 }
 
@@ -111,7 +111,7 @@ void staticTag(const Tag& t, SceneBuilder& b) {
   o.maxBisections = t.integer("maxBisections", o.maxBisections, 0);
   if (o.maxBisections > 30) t.fail("maxBisections", "at most 30");
   newtonOptions(t, o.newton);
-  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"auto", "klu", "umfpack", "banded"}, "auto"));
   for (const auto& a : b.model().analyses())
     if (a->name() == "dynamic") t.fail("", "<static> must come before <dynamic>");
   b.model().addStatic(o);
@@ -135,7 +135,7 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   o.newton.modified = t.choice("newton", {"modified", "full"}, "modified") == "modified";
   o.newton.refreshRate = t.positive("refreshRate", o.newton.refreshRate);
   newtonOptions(t, o.newton);
-  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  o.linear = parseLinearSolverKind(t.choice("linearSolver", {"auto", "klu", "umfpack", "banded"}, "auto"));
   b.model().addDynamic(o, tEnd);
 }
 
@@ -156,7 +156,7 @@ void eigenTag(const Tag& t, SceneBuilder& b) {
   o.eigen.tol = t.positive("tol", o.eigen.tol);
   if (o.eigen.tol >= 1e-2) t.fail("tol", "must be below 1e-2");
   o.eigen.maxRestarts = t.integer("maxRestarts", o.eigen.maxRestarts, 1);
-  o.eigen.linear = parseLinearSolverKind(t.choice("linearSolver", {"klu", "umfpack"}, "klu"));
+  o.eigen.linear = parseLinearSolverKind(t.choice("linearSolver", {"auto", "klu", "umfpack", "banded"}, "auto"));
   o.about = t.choice("about", {"state", "rest"}, "state") == "rest" ? EigenAnalysisOptions::About::Rest
                                                                     : EigenAnalysisOptions::About::State;
   o.amplitude = t.number("amplitude", 0.0);

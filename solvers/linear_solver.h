@@ -35,9 +35,12 @@ class LinearSolver {
   int count_ = 0;
 };
 
-enum class LinearSolverKind { Klu, Umfpack };
+/// Klu: sparse LU (BTF + AMD), the general path. Umfpack: multifrontal sparse LU.
+/// Banded: the bordered band of beam chains (solvers/bordered_band_solver.h), KLU when
+/// its band pivots fail. Auto: Banded when the pattern has that shape, else Klu.
+enum class LinearSolverKind { Klu, Umfpack, Banded, Auto };
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverKind kind);
-/// "klu" or "umfpack"; InputError otherwise.
+/// "klu", "umfpack", "banded" or "auto"; InputError otherwise.
 LinearSolverKind parseLinearSolverKind(const std::string& name);
 
 }  // namespace slidebeam

@@ -42,16 +42,20 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
   absJ_.values.resize(absJ_.rowIdx.size());
   for (std::size_t k = 0; k < absJ_.values.size(); ++k) absJ_.values[k] = std::abs(J.values[k]);
   rows_ = J.n;
+  eqScale_.resize(0);  // formed again from the new matrix
 }
 
-double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
+double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x, bool rescale) {
   if (rows_ != r.size()) return std::numeric_limits<double>::infinity();
   // (T-57): R_i = Σ_j |J_ij| w_j with the weights of the increment norm at x, the
-  // residual of row i that coordinate errors of the tolerated size produce at most.
-  eqScale_.setZero(rows_);
-  for (int j = 0; j < absJ_.n; ++j) {
-    const double w = opt_.atol + opt_.rtol * std::abs(x[j]);
-    for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
+  // residual of row i that coordinate errors of the tolerated size produce at most;
+  // formed at the first iterate of a solve (the weights change little within one).
+  if (rescale || eqScale_.size() != rows_) {
+    eqScale_.setZero(rows_);
+    for (int j = 0; j < absJ_.n; ++j) {
+      const double w = opt_.atol + opt_.rtol * std::abs(x[j]);
+      for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
+    }
   }
   double m = 0;
   for (int i = 0; i < r.size(); ++i) {
@@ -145,6 +149,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       refresh(p, x);
     }
     double prev = 0;
+    double lastIncrement = 0;  // ‖Δ‖ last applied: R is formed again when it moved the weights by 10 %
     double eta = (attempt == 0 && opt_.trustPreviousRate) ? std::pow(std::max(eta_, 1e-8), 0.8) : 1.0;
     // γ of earlier solves, decaying: a calibration that is not renewed loosens slowly.
     double gammaStep = attempt == 0 ? 0.5 * gamma_ : 0.0;
@@ -156,7 +161,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // Residual test (T-57): the increment this residual would cause is estimated as
       // γ ρ, with γ the largest ratio ‖Δ‖/ρ seen; when that is a tenth of the tolerance,
       // x is accepted as it is, without solving for that increment.
-      const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
+      const double rho = opt_.residualTest ? scaledResidual(r_, x, it == 1 || opt_.rtol * lastIncrement > 0.1) : 0.0;
       if (opt_.residualTest && it > 1 && (rho == 0.0 || (gammaStep > 0 && gammaStep * rho <= opt_.residualSafety))) {
         eta_ = eta;
         gamma_ = gammaStep;
@@ -230,6 +235,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       }
       applyResolved(p, x, fail);  // an iterate the residual test may accept
       prev = n;
+      lastIncrement = n;
     }
     if (!restart) {
       reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";

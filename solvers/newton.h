@@ -102,9 +102,10 @@ class NewtonSolver {
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Keeps |J| over the coordinate columns of the iteration matrix for (T-57).
   void equationScales(const CscMatrix& J, int nq);
-  /// ρ = max_i |r_i| / R_i(x) (T-57); +∞ before any matrix or for a residual in a row of
-  /// zero scale.
-  double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x);
+  /// ρ = max_i |r_i| / R_i (T-57), with R formed at x when `rescale` (the first iterate
+  /// of a solve, or after an increment that changed the weights w by more than 10 %) or
+  /// after a new matrix; +∞ before any matrix or for a residual in a row of zero scale.
+  double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x, bool rescale);
   /// Applies the accepted increment and throws ConvergenceError when what rounding lost
   /// of it leaves an equation out of balance (see the header comment).
   void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);

@@ -43,7 +43,7 @@ struct PathOptions {
   double maxPathLength = std::numeric_limits<double>::infinity();
   bool detectCritical = true;  ///< determinant sign at every converged increment
   NewtonOptions newton{1e-10, 1e-10, 25, false, 0.25, false};
-  LinearSolverKind linear = LinearSolverKind::Klu;
+  LinearSolverKind linear = LinearSolverKind::Auto;
 };
 
 /// A critical point met between two converged increments.

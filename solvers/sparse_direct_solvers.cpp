@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "solvers/bordered_band_solver.h"
 #include "solvers/linear_solver.h"
 
 namespace slidebeam {
@@ -157,14 +158,21 @@ class UmfpackSolver final : public LinearSolver {
 }  // namespace
 
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverKind kind) {
-  if (kind == LinearSolverKind::Umfpack) return std::make_unique<UmfpackSolver>();
+  switch (kind) {
+    case LinearSolverKind::Umfpack: return std::make_unique<UmfpackSolver>();
+    case LinearSolverKind::Banded: return std::make_unique<BorderedBandSolver>();
+    case LinearSolverKind::Auto: return makeAutoLinearSolver();
+    case LinearSolverKind::Klu: break;
+  }
   return std::make_unique<KluSolver>();
 }
 
 LinearSolverKind parseLinearSolverKind(const std::string& name) {
   if (name == "klu") return LinearSolverKind::Klu;
   if (name == "umfpack") return LinearSolverKind::Umfpack;
-  throw InputError("unknown linear solver '" + name + "' (use klu or umfpack)");
+  if (name == "banded") return LinearSolverKind::Banded;
+  if (name == "auto") return LinearSolverKind::Auto;
+  throw InputError("unknown linear solver '" + name + "' (use auto, klu, umfpack or banded)");
 }
 
 }  // namespace slidebeam

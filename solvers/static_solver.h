@@ -14,7 +14,7 @@ struct StaticOptions {
   int loadSteps = 1;      ///< equal load increments (applied loads are scaled, not motions)
   int maxBisections = 6;  ///< halvings of a load increment that fails to converge
   NewtonOptions newton{1e-10, 1e-10, 30, false, 0.25, false};
-  LinearSolverKind linear = LinearSolverKind::Klu;
+  LinearSolverKind linear = LinearSolverKind::Auto;
 };
 
 struct StaticStats {

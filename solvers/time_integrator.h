@@ -27,7 +27,7 @@ struct IntegratorOptions {
   double dt = 1e-3;     ///< constant step [s]
   int maxHalvings = 0;  ///< step halvings allowed after a Newton failure
   NewtonOptions newton;
-  LinearSolverKind linear = LinearSolverKind::Klu;
+  LinearSolverKind linear = LinearSolverKind::Auto;
 };
 
 struct IntegratorStats {

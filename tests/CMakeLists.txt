@@ -1,7 +1,7 @@
 include(GoogleTest)
 add_library(slidebeam_test_support STATIC
   support/axial_rod_exact.cpp support/elastica.cpp support/finite_difference.cpp
-  support/model_run.cpp support/random_state.cpp support/scene_fixture.cpp
+  support/dense_csc.cpp support/model_run.cpp support/random_state.cpp support/scene_fixture.cpp
   extension/ground_spring.cpp support/cli_run.cpp)
 target_include_directories(slidebeam_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slidebeam_test_support PUBLIC SLIDEBEAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

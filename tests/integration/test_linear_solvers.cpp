@@ -1,4 +1,4 @@
-// KLU (default) and UMFPACK give the same runs: static cantilever and the dynamic SBF
+// KLU (default), UMFPACK and the bordered band give the same runs: static cantilever and the dynamic SBF
 // axial rod with its modified-Newton matrix reuse across steps.
 #include <gtest/gtest.h>
 
@@ -27,6 +27,21 @@ TEST(LinearSolvers, UmfpackAgreesWithKlu) {
   const auto d = withSolver("models/paper/axial_rod_sbf.xml", "dynamic", "umfpack", {{"n", "32"}});
   EXPECT_LT(test::maxDiff(c.col("tip.u1"), d.col("tip.u1")), 1e-8);
   EXPECT_LT(test::maxDiff(c.col("x1.X"), d.col("x1.X")), 1e-8);
+}
+
+TEST(LinearSolvers, BorderedBandAgreesWithKlu) {
+  // The dynamic spaghetti's iteration matrix is a band of 9 + 9 with the opening's
+  // boundary as border; both solvers must give the same run to the Newton tolerance.
+  const auto a = withSolver("models/paper/sliding_spaghetti.xml", "dynamic", "klu", {{"tEnd", "0.5"}});
+  const auto b = withSolver("models/paper/sliding_spaghetti.xml", "dynamic", "banded", {{"tEnd", "0.5"}});
+  EXPECT_LT(test::maxDiff(a.col("tip.u1"), b.col("tip.u1")), 1e-8);
+  EXPECT_LT(test::maxDiff(a.col("tip.u2"), b.col("tip.u2")), 1e-8);
+  const auto c = withSolver("models/paper/axial_rod_sbf.xml", "dynamic", "klu", {{"n", "32"}});
+  const auto d = withSolver("models/paper/axial_rod_sbf.xml", "dynamic", "banded", {{"n", "32"}});
+  EXPECT_LT(test::maxDiff(c.col("tip.u1"), d.col("tip.u1")), 1e-8);
+  const auto e = withSolver("models/benchmarks/cantilever_tip_load.xml", "static", "banded", {{"k", "10"}});
+  const auto f = withSolver("models/benchmarks/cantilever_tip_load.xml", "static", "klu", {{"k", "10"}});
+  EXPECT_NEAR(e.col("tip.u2")[0], f.col("tip.u2")[0], 1e-10);
 }
 
 }  // namespace

@@ -1,31 +1,19 @@
 // LinearSolver::determinantSign (KLU from its permutations and U's diagonal, UMFPACK
-// from umfpack_get_determinant) against the dense determinant, on random sparse
-// matrices and on saddle-point matrices like the constrained iteration matrices
-// (docs/theory.md §T-13.3).
+// from umfpack_get_determinant, the bordered band from its swaps, U and the Schur LU) against the dense determinant, on
+// random sparse matrices and on saddle-point matrices like the constrained iteration matrices (docs/theory.md §T-13.3).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <random>
+
+#include "tests/support/dense_csc.h"
 
 #include "solvers/linear_solver.h"
 
 namespace slidebeam {
 namespace {
 
-CscMatrix toCsc(const Eigen::MatrixXd& A) {
-  CscMatrix c;
-  c.n = static_cast<int>(A.rows());
-  c.colPtr.push_back(0);
-  for (int j = 0; j < c.n; ++j) {
-    for (int i = 0; i < c.n; ++i)
-      if (A(i, j) != 0 || i == j) {  // the diagonal stays in the pattern, as in the assembler
-        c.rowIdx.push_back(i);
-        c.values.push_back(A(i, j));
-      }
-    c.colPtr.push_back(static_cast<int>(c.rowIdx.size()));
-  }
-  return c;
-}
+using test::toCsc;
 
 int denseSign(const Eigen::MatrixXd& A) { return A.partialPivLu().determinant() < 0 ? -1 : 1; }
 
@@ -71,8 +59,13 @@ TEST_P(DeterminantSign, SaddlePointMatrixFollowsTheReducedStiffness) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, DeterminantSign, ::testing::Values(LinearSolverKind::Klu, LinearSolverKind::Umfpack),
-                         [](const auto& p) { return p.param == LinearSolverKind::Klu ? "klu" : "umfpack"; });
+INSTANTIATE_TEST_SUITE_P(Solvers, DeterminantSign,
+                         ::testing::Values(LinearSolverKind::Klu, LinearSolverKind::Umfpack, LinearSolverKind::Banded),
+                         [](const auto& p) {
+                           return p.param == LinearSolverKind::Klu       ? "klu"
+                                  : p.param == LinearSolverKind::Umfpack ? "umfpack"
+                                                                         : "banded";
+                         });
 
 }  // namespace
 }  // namespace slidebeam

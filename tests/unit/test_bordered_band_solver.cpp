@@ -1,0 +1,117 @@
+// BorderedBandSolver (solvers/bordered_band_solver.h) against dense LU on matrices shaped
+// like the iteration matrices of beam chains: block-tridiagonal node couplings, saddle-
+// point multipliers with a zero diagonal, and a dense row and column (a free boundary).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "tests/support/dense_csc.h"
+
+#include "solvers/bordered_band_solver.h"
+
+namespace slidebeam {
+namespace {
+
+using test::toCsc;
+
+// `nodes` nodes of 3 coordinates coupled to their neighbours, one multiplier (numbered
+// after all coordinates, as the DofMap does) fixing the first coordinate of every
+// fifth node, and a last unknown coupled to every coordinate (the dense border).
+Eigen::MatrixXd beamChain(int nodes, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nq = 3 * nodes, nl = nodes / 5, n = nq + nl + 1;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (int a = 0; a < nodes; ++a)
+    for (int b = std::max(0, a - 1); b <= std::min(nodes - 1, a + 1); ++b)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) A(3 * a + i, 3 * b + j) = u(gen) + (a == b && i == j ? 4.0 : 0.0);
+  for (int k = 0; k < nl; ++k) A(nq + k, 15 * k) = A(15 * k, nq + k) = 1.0 + 0.1 * k;
+  for (int i = 0; i < nq; ++i) {
+    A(n - 1, i) = 0.01 * u(gen);
+    A(i, n - 1) = 0.01 * u(gen);
+  }
+  A(n - 1, n - 1) = 2.0;
+  return A;
+}
+
+double relativeError(BorderedBandSolver& s, const Eigen::MatrixXd& A, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd b(A.rows());
+  for (int i = 0; i < b.size(); ++i) b[i] = u(gen);
+  const Eigen::VectorXd exact = A.partialPivLu().solve(b);
+  Eigen::VectorXd x = b;
+  s.solve(x.data());
+  return (x - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
+}
+
+TEST(BorderedBandSolver, SolvesABeamChainWithMultipliersAndABorderToRoundOff) {
+  for (int nodes : {30, 200}) {
+    const Eigen::MatrixXd A = beamChain(nodes, 3 + nodes);
+    const CscMatrix c = toCsc(A);
+    BorderedBandSolver s;
+    s.analyze(c);
+    s.factorize(c);
+    EXPECT_FALSE(s.fellBack());
+    EXPECT_EQ(s.structure().border, 1) << "the dense unknown";
+    EXPECT_LE(s.structure().lower + s.structure().upper, 24) << "a band, not the whole matrix";
+    const double e = relativeError(s, A, 7);
+    EXPECT_LT(e, 1e-12) << nodes << " nodes";
+    EXPECT_EQ(s.determinantSign(), A.partialPivLu().determinant() < 0 ? -1 : 1);
+    // A second factorization of new values on the same pattern.
+    Eigen::MatrixXd B = A;
+    B.diagonal().head(3 * nodes) *= -1.0;
+    const CscMatrix cb = toCsc(B);
+    s.factorize(cb);
+    EXPECT_LT(relativeError(s, B, 8), 1e-12);
+    EXPECT_EQ(s.determinantSign(), B.partialPivLu().determinant() < 0 ? -1 : 1);
+  }
+}
+
+TEST(BorderedBandSolver, FallsBackToKluWhenTheBandAloneIsSingular) {
+  // Coordinate 4 is coupled only to the border: A_II has a zero row and column, A does
+  // not. The band's pivot fails, KLU factors the whole matrix and the answer stays exact.
+  Eigen::MatrixXd A = beamChain(40, 5);
+  const int n = static_cast<int>(A.rows());
+  A.row(4).setZero();
+  A.col(4).setZero();
+  A(4, n - 1) = A(n - 1, 4) = 1.0;
+  const CscMatrix c = toCsc(A);
+  BorderedBandSolver s;
+  s.analyze(c);
+  s.factorize(c);
+  EXPECT_TRUE(s.fellBack());
+  EXPECT_LT(relativeError(s, A, 9), 1e-12);
+}
+
+TEST(BorderedBandSolver, ASingularMatrixIsReported) {
+  Eigen::MatrixXd A = beamChain(20, 6);
+  A.row(7).setZero();
+  A.col(7).setZero();
+  const CscMatrix c = toCsc(A);
+  BorderedBandSolver s;
+  s.analyze(c);
+  EXPECT_THROW(s.factorize(c), SingularMatrixError);
+}
+
+TEST(BorderedBandSolver, AutoKeepsKluWhereTheBandDoesNotPay) {
+  // A dense 80 × 80 matrix: a band as wide as the matrix; Auto stays with KLU and solves.
+  std::mt19937 gen(2);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::MatrixXd A(80, 80);
+  for (int i = 0; i < 80; ++i)
+    for (int j = 0; j < 80; ++j) A(i, j) = u(gen) + (i == j ? 10.0 : 0.0);
+  EXPECT_FALSE(BorderedBandSolver::pays(BorderedBandSolver::structureOf(toCsc(A))));
+  auto s = makeLinearSolver(LinearSolverKind::Auto);
+  const CscMatrix c = toCsc(A);
+  s->analyze(c);
+  s->factorize(c);
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(80), x = b;
+  s->solve(x.data());
+  EXPECT_LT((A * x - b).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace slidebeam
