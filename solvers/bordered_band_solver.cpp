@@ -79,26 +79,16 @@ struct BorderedBandSolver::Ordering {
       order.insert(order.end(), level.begin(), level.end());
     }
     std::reverse(order.begin(), order.end());
-    interior = order;
-    st = widths(A, interior);
+    interior = std::move(order);
     for (int p = 0; p < static_cast<int>(interior.size()); ++p) posOf[interior[p]] = p;
-    st.n = n;
-    st.border = static_cast<int>(border.size());
-  }
-
-  // Band widths of A_II in the interior order `order` (positions, border excluded).
-  static Structure widths(const CscMatrix& A, const std::vector<int>& order) {
-    std::vector<int> pos(A.n, -1);
-    for (int p = 0; p < static_cast<int>(order.size()); ++p) pos[order[p]] = p;
-    Structure s;
-    for (int j = 0; j < A.n; ++j)
+    for (int j = 0; j < n; ++j)  // band widths of A_II in that order (border entries are < 0)
       for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k) {
-        const int pi = pos[A.rowIdx[k]], pj = pos[j];
+        const int pi = posOf[A.rowIdx[k]], pj = posOf[j];
         if (pi < 0 || pj < 0) continue;
-        s.lower = std::max(s.lower, pi - pj);
-        s.upper = std::max(s.upper, pj - pi);
+        st.lower = std::max(st.lower, pi - pj);
+        st.upper = std::max(st.upper, pj - pi);
       }
-    return s;
+    st.border = static_cast<int>(border.size());
   }
 };
 

@@ -11,7 +11,7 @@ NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind) : opt_(opt)
 
 double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) {
   double m = 0, poison = 0;  // 0·x is NaN for NaN and ±Inf: any non-finite entry shows
-  for (int i = 0; i < nq; ++i) m = std::max(m, std::abs(dx[i]) / (o.atol + o.rtol * std::abs(x[i])));
+  for (int i = 0; i < nq; ++i) m = std::max(m, std::abs(dx[i]) / toleratedError(o, x[i]));
   for (int i = 0; i < dx.size(); ++i) poison += 0.0 * dx[i];
   return poison == 0.0 ? m : std::numeric_limits<double>::quiet_NaN();
 }
@@ -53,7 +53,7 @@ double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::Vecto
   if (rescale || eqScale_.size() != rows_) {
     eqScale_.setZero(rows_);
     for (int j = 0; j < absJ_.n; ++j) {
-      const double w = opt_.atol + opt_.rtol * std::abs(x[j]);
+      const double w = toleratedError(opt_, x[j]);
       for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
     }
   }
@@ -178,7 +178,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         int worst = 0;
         double wv = 0;
         for (int i = 0; i < nq; ++i) {
-          const double v = std::abs(dx_[i]) / (opt_.atol + opt_.rtol * std::abs(x[i]));
+          const double v = std::abs(dx_[i]) / toleratedError(opt_, x[i]);
           if (v > wv) {
             wv = v;
             worst = i;

@@ -25,6 +25,7 @@
 // (theory §T-8.5).
 #pragma once
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 
 #include "core/errors.h"
@@ -71,6 +72,10 @@ struct NewtonOptions {
   /// as close to a run at tol = 1e-13 as the increment test alone (docs/performance.md).
   double residualSafety = 0.1;
 };
+
+/// The tolerated error of an unknown of value x, w = atol + rtol |x| [m, rad]: the weight of
+/// the increment norm (T-35) and of the equation scales (T-57).
+inline double toleratedError(const NewtonOptions& o, double x) { return o.atol + o.rtol * std::abs(x); }
 
 /// The weighted increment norm (T-35) over the first nq (coordinate) entries; NaN when
 /// any entry of dx is not finite.

@@ -113,8 +113,7 @@ class PathFollower::Increment {
       dl += ddl;
       ++pf_.stats_.iterations;
       // (T-35) on the coordinates, and λ.
-      const double norm =
-          std::max(incrementNorm(o, d, xn + dx, nq_), std::abs(ddl) / (o.atol + o.rtol * std::abs(ln + dl)));
+      const double norm = std::max(incrementNorm(o, d, xn + dx, nq_), std::abs(ddl) / toleratedError(o, ln + dl));
       if (norm <= 1.0) {
         s_.z.head(nu_) = xn + dx;
         setLambda(ln + dl);

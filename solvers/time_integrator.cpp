@@ -61,14 +61,13 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   /// weight that would have predicted the converged coordinates x best, in the weights of
   /// the increment norm (T-35), is ≥ 0, else −1 (a_n pointed the wrong way).
   double bestPredictorWeight(const Eigen::VectorXd& x, const NewtonOptions& o) const {
-    double num = 0, den = 0;
+    // The weight's denominator Σ w²d² is positive: its sign is that of the numerator.
+    double num = 0;
     for (int i = 0; i < nf_; ++i) {
-      const double w = 1.0 / (o.atol + o.rtol * std::abs(x[i]));
-      const double d = (*guessA_)[i] / ca_ * w;
-      num += (x[i] - p_[i]) * w * d;
-      den += d * d;
+      const double w = toleratedError(o, x[i]);
+      num += (x[i] - p_[i]) * (*guessA_)[i] / (w * w);
     }
-    return num >= 0 || den == 0 ? 1.0 : -1.0;
+    return num >= 0 ? 1.0 : -1.0;
   }
   void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
     setState(x);
