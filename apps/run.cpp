@@ -51,6 +51,13 @@ std::string statusJson(const std::string& status, const std::string& reason, dou
     }
     body << (c.criticalPoints.empty() ? "],\n" : "\n  ],\n");
   }
+  // Topology events (docs/theory.md §T-14): how many, their energy change, and what each did.
+  std::snprintf(buf, sizeof buf, "  \"topologyEvents\": %ld,\n  \"transferEnergy\": %.12g,\n  \"topologyLog\": [",
+                c.topologyEvents, c.transferEnergy);
+  body << buf;
+  for (std::size_t i = 0; i < c.topologyLog.size(); ++i)
+    body << (i ? "," : "") << "\n    " << jsonString(c.topologyLog[i]);
+  body << (c.topologyLog.empty() ? "],\n" : "\n  ],\n");
   body << "  \"sensors\": " << jsonString(csv) << ",\n  \"pvd\": " << jsonString(pvd) << "\n}\n";
   return body.str();
 }
@@ -264,6 +271,9 @@ int runLoadedScene(Scene& scene, const RunOptions& opt, const std::atomic<bool>*
     std::printf("%s: %s at t = %.6g s\n", scene.name.c_str(), statusName(r.status), r.time);
     std::printf("  steps %ld, load steps %ld, Newton iterations %ld, Jacobian updates %ld, step halvings %ld\n",
                 c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings);
+    if (c.topologyEvents > 0)
+      std::printf("  topology events %ld (re-referencing, domain deaths and births), energy change %.6g J\n",
+                  c.topologyEvents, c.transferEnergy);
     std::printf("  wall time %.3f s (set-up %.3f s, solver %.3f s, output %.3f s)\n", wall(), obs.setupSeconds(),
                 c.solverSeconds, std::max(0.0, wall() - obs.setupSeconds() - c.solverSeconds));
     std::printf("  sensors: %s (%ld rows)\n  ParaView: %s (%d frames)\n  status: %s/run.json\n", obs.csv().c_str(),

@@ -30,12 +30,19 @@ MovingSupport::MovingSupport(std::string name, SlidingBeam2D& beam, double xi, F
     beam.setBoundaryFree(k, who);
     term_ = opt.transverse && opt.reactionTerm;
   }
+  k_ = k;
+  if (k < 0) beam.pinMesh(who + " at an interior node");
   domain_ = node_ == 0 ? 0 : beam.element(node_ - 1).domain;
   mult0_ = dofs.addMultipliers(static_cast<int>(rows_.size()), this);
 }
 
 void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
   frame_.resolve(dofs);
+  // At a domain boundary the node follows the boundary through re-referencing (§T-14.1).
+  if (k_ >= 0) {
+    node_ = beam_.boundaryNode(k_);
+    domain_ = node_ == 0 ? 0 : beam_.element(node_ - 1).domain;
+  }
   pts_.clear();
   blocks_.clear();
   for (std::size_t r = 0; r < rows_.size(); ++r) {

@@ -49,7 +49,7 @@ class MovingSupport final : public Component {
 
  private:
   SlidingBeam2D& beam_;
-  int node_, domain_;
+  int node_, domain_, k_ = -1;  // k_: the domain boundary at the node, or -1
   FrameSpec frame_;
   std::vector<FrameRowKind> rows_;
   MultId mult0_ = -1;

@@ -10,6 +10,21 @@
 
 namespace slidebeam {
 
+namespace {
+
+// The tie X_k − X_end = 0 that replaces the opening section while the outside is empty;
+// local layout (X_k, X_end, λ).
+struct TieRow {
+  template <class S>
+  void operator()(const S* x, double, S& C, S* dC) const {
+    C = x[0] - x[1];
+    dC[0] = 1.0 + 0.0 * x[0];
+    dC[1] = -1.0 + 0.0 * x[0];
+  }
+};
+
+}  // namespace
+
 PrismaticGuide::PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain, FrameSpec frame, Options opt,
                                DofMap& dofs)
     : Component(std::move(name)), beam_(beam), domain_(domain), frame_(std::move(frame)), opt_(opt) {
@@ -19,33 +34,53 @@ PrismaticGuide::PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain
   if (domain != 0 && domain != beam.numDomains() - 1)
     throw InputError(who + ": the guided domain '" + beam.domain(domain).name +
                      "' must be the first or the last domain of slidingBeam '" + beam.name() + "'");
+  if (!beam.alive(domain))
+    throw InputError(who + ": the guided domain '" + beam.domain(domain).name + "' has no elements");
   k_ = domain == 0 ? 1 : beam.numDomains() - 1;
+  outside_ = domain == 0 ? 1 : beam.numDomains() - 2;
   beam.setBoundaryFree(k_, who);
-  openingNode_ = beam.boundaryNode(k_);
-  const auto& D = beam.domain(domain);
-  for (int e = D.firstElement; e < D.firstElement + D.numElements; ++e) {
-    if (e == D.firstElement) nodes_.push_back(beam.element(e).a);
-    nodes_.push_back(beam.element(e).b);
-  }
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (nodes_[i] == openingNode_) openingRow_ = static_cast<int>(i);
-  const int nm = static_cast<int>(nodes_.size()) + 1 + (opt.fixRotation ? 1 : 0);
-  mult0_ = dofs.addMultipliers(nm, this);
+  if (outside_ == 0 || outside_ == beam.numDomains() - 1) beam.setMortal(outside_, who);
+  // One transverse multiplier per beam node (those outside the guided domain switched
+  // off), the opening's axial row (or the tie), the rotation row.
+  mult0_ = dofs.addMultipliers(beam.numNodes() + 2, this);
+  activateRows(dofs);
+}
+
+void PrismaticGuide::activateRows(DofMap& dofs) const {
+  const auto& D = beam_.domain(domain_);
+  const int a = beam_.element(D.firstElement).a, b = beam_.element(D.firstElement + D.numElements - 1).b;
+  for (int j = 0; j < beam_.numNodes(); ++j) dofs.setMultiplierActive(mult0_ + j, j >= a && j <= b);
+  dofs.setMultiplierActive(mult0_ + beam_.numNodes() + 1, opt_.fixRotation && outsideAlive());
 }
 
 void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
   frame_.resolve(dofs);
+  stateSize_ = dofs.size();
+  const auto& D = beam_.domain(domain_);
+  nodes_.clear();
+  for (int e = D.firstElement; e < D.firstElement + D.numElements; ++e) {
+    if (e == D.firstElement) nodes_.push_back(beam_.element(e).a);
+    nodes_.push_back(beam_.element(e).b);
+  }
+  openingNode_ = beam_.boundaryNode(k_);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i] == openingNode_) openingRow_ = static_cast<int>(i);
   trans_.clear();
   transBlocks_.clear();
-  int m = mult0_;
   for (int node : nodes_) {
-    trans_.push_back(PointOnFrame::make(beam_, node, domain_, frame_, dofs.multIndex(m++)));
+    trans_.push_back(PointOnFrame::make(beam_, node, domain_, frame_, dofs.multIndex(mult0_ + node)));
     transBlocks_.push_back(pattern.addBlock(trans_.back().idx, shapeFor(frame_)));
   }
-  axial_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, dofs.multIndex(m++));
+  const int axialMult = dofs.multIndex(mult0_ + beam_.numNodes());
+  if (!outsideAlive()) {
+    tie_ = {beam_.boundaryIndex(k_), beam_.boundaryIndex(beam_.outerBoundaryOf(outside_)), axialMult};
+    tieBlock_ = pattern.addBlock(tie_, SparseAssembler::Shape::Arrow);
+    return;
+  }
+  axial_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, axialMult);
   axialBlock_ = pattern.addBlock(axial_.idx, shapeFor(frame_));
   if (opt_.fixRotation) {
-    rot_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, dofs.multIndex(m++));
+    rot_ = PointOnFrame::make(beam_, openingNode_, domain_, frame_, dofs.multIndex(mult0_ + beam_.numNodes() + 1));
     rotBlock_ = pattern.addBlock(rot_.idx, shapeFor(frame_));
   }
   if (opt_.openingTerm) term_.bind(beam_, beam_.boundaryXi(k_), trans_[openingRow_].idx[8], frame_, pattern);
@@ -54,6 +89,10 @@ void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
 void PrismaticGuide::addResidual(const Eval& e, double* r) const {
   for (const auto& p : trans_)
     rowResidual<PointOnFrame::N>(PointOnFrameRow{p, frame_, FrameRowKind::Transverse}, p.idx.data(), e, r);
+  if (!outsideAlive()) {
+    rowResidual<3>(TieRow{}, tie_.data(), e, r);
+    return;
+  }
   rowResidual<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial}, axial_.idx.data(), e, r);
   if (opt_.fixRotation)
     rowResidual<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation}, rot_.idx.data(), e, r);
@@ -64,6 +103,10 @@ void PrismaticGuide::addJacobian(const Eval& e, const JacobianCoefficients& c, S
   for (std::size_t i = 0; i < trans_.size(); ++i)
     rowJacobian<PointOnFrame::N>(PointOnFrameRow{trans_[i], frame_, FrameRowKind::Transverse}, trans_[i].idx.data(), e,
                                  c, transBlocks_[i], J);
+  if (!outsideAlive()) {
+    rowJacobian<3>(TieRow{}, tie_.data(), e, c, tieBlock_, J);
+    return;
+  }
   rowJacobian<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial}, axial_.idx.data(), e, c,
                                axialBlock_, J);
   if (opt_.fixRotation)
@@ -78,12 +121,15 @@ double PrismaticGuide::normalForce(const Eval& e) const {
   return s;
 }
 
-double PrismaticGuide::openingTermForce(const Eval& e) const { return opt_.openingTerm ? term_.force(e) : 0.0; }
+double PrismaticGuide::openingTermForce(const Eval& e) const {
+  return opt_.openingTerm && outsideAlive() ? term_.force(e) : 0.0;
+}
 
 std::string PrismaticGuide::multiplierLabel(int i) const {
-  const int nt = static_cast<int>(nodes_.size());
-  if (i < nt) return "prismaticGuide '" + name() + "' transverse multiplier at node " + std::to_string(nodes_[i]);
-  if (i == nt) return "prismaticGuide '" + name() + "' axial multiplier at the opening";
+  const int nt = beam_.numNodes();
+  if (i < nt) return "prismaticGuide '" + name() + "' transverse multiplier at node " + std::to_string(i);
+  if (i == nt)
+    return "prismaticGuide '" + name() + "' " + (outsideAlive() ? "axial multiplier at the opening" : "tie multiplier");
   return "prismaticGuide '" + name() + "' rotation multiplier at the opening";
 }
 
@@ -139,7 +185,7 @@ void PrismaticGuide::checkInitial(const Eval& e) const {
       throw InputError(os.str());
     }
   }
-  if (opt_.fixRotation) {
+  if (opt_.fixRotation && outsideAlive()) {
     const double off = rowValue(rot_, frame_, FrameRowKind::Rotation, e);
     if (std::abs(off) > 1e-9) {
       std::ostringstream os;

@@ -11,6 +11,15 @@
 //    With it the guide's reaction is purely transverse (the paper's default); without
 //    it the guide exerts the workless Eshelby-like axial force ≈ M²/(2EI) of a sleeve
 //    whose edge reaction is normal to the bent beam. See docs/guide-opening.md.
+//
+// Topology events (docs/theory.md §T-14.4): when the beam has two domains, the one
+// outside the guide is mortal. Retrieved below the beam's minDomainLength it vanishes:
+// the whole beam is in the guide, every node gets a transverse row, the opening
+// section's row becomes the tie X_k = X_end (the empty domain's boundaries coincide),
+// and the end node is projected onto the guide's line. Pushed out, the end of a beam
+// that is fully inside gives birth to the outside domain once it has passed the opening
+// by birthLength: X_k is the material point at the opening, Ẋ_k the rate at which
+// material passes it.
 #pragma once
 #include "constraints/boundary_reaction_term.h"
 #include "constraints/point_on_frame.h"
@@ -31,6 +40,9 @@ class PrismaticGuide final : public Component {
   PrismaticGuide(std::string name, SlidingBeam2D& beam, int domain, FrameSpec frame, Options opt, DofMap& dofs);
   std::string typeName() const override { return "prismaticGuide"; }
   void bind(const DofMap& dofs, SparseAssembler& pattern) override;
+  bool planTopology(const Eval& e) override;
+  void adaptTopology(const Eval& e, DofMap& dofs, std::vector<std::string>& log) override;
+  void transferState(State& s) const override;
   void addResidual(const Eval& e, double* r) const override;
   void addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const override;
   WorkChannel workChannel() const override { return WorkChannel::Guide; }
@@ -47,15 +59,22 @@ class PrismaticGuide final : public Component {
   /// Reactions for sensors: multiplier of the opening section [N] (axial), of the
   /// transverse row at the opening node [N], the sum of all transverse multipliers [N],
   /// and the opening term's generalized force on X_k [N] (0 when switched off).
-  double lambdaAxial(const Eval& e) const { return e.z[axial_.idx[8]]; }
+  double lambdaAxial(const Eval& e) const { return e.z[outsideAlive() ? axial_.idx[8] : tie_[2]]; }
   double lambdaOpening(const Eval& e) const { return e.z[trans_[openingRow_].idx[8]]; }
   double normalForce(const Eval& e) const;
   double openingTermForce(const Eval& e) const;
   const Options& options() const { return opt_; }
+  /// The domain outside the guide has elements (it may vanish and reappear, §T-14.4).
+  bool outsideAlive() const { return beam_.alive(outside_); }
 
  private:
+  // Multipliers switched on for the nodes of the guided domain (and the rotation row
+  // while the opening is a section of the beam).
+  void activateRows(DofMap& dofs) const;
+  // d·(r − o) of the material point X at e [m]: > 0 outside the guide.
+  double axialPosition(const Eval& e, double X) const;
   SlidingBeam2D& beam_;
-  int domain_, k_, openingNode_, openingRow_ = 0;
+  int domain_, outside_, k_, openingNode_, openingRow_ = 0;
   FrameSpec frame_;
   Options opt_;
   std::vector<int> nodes_;
@@ -65,6 +84,10 @@ class PrismaticGuide final : public Component {
   std::vector<BlockId> transBlocks_;
   BlockId axialBlock_, rotBlock_;
   BoundaryReactionTerm term_;
+  std::array<int, 3> tie_{};  // X_k, X_end, λ of the tie while the outside is empty
+  BlockId tieBlock_;
+  mutable bool project_ = false;
+  int stateSize_ = 0;  // the outside just vanished: put the end node on the line
 };
 
 }  // namespace slidebeam

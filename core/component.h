@@ -66,6 +66,22 @@ class Component : public CoordinateOwner {
   /// Throws NumericalError when the state is outside the component's valid range
   /// (for example a collapsed variable domain).
   virtual void checkState(const Eval&) const {}
+  /// Topology events (docs/theory.md §T-14). Between time steps the dynamic analysis asks
+  /// every component, in the order added, whether its discretization must change at the
+  /// state e: a stretched mesh to re-reference, a domain to remove or to create. A
+  /// component may post requests to the components it is attached to (a guide asks its
+  /// beam for a new domain). Returns true when an event is due. Cheap: called every step.
+  virtual bool planTopology(const Eval&) { return false; }
+  /// Changes the discretization for the state e (the numbering of e is still the one
+  /// before the event) and appends one sentence per change to `log`. Called on every
+  /// component, in the order added, once any planned an event: a component attached to
+  /// another re-derives here what it takes from it (nodes, active multipliers).
+  virtual void adaptTopology(const Eval& e, DofMap& dofs, std::vector<std::string>& log) {}
+  /// After the event's renumbering and binding: writes into s (new numbering) the values
+  /// and rates of this component's coordinates that the event transferred or projected.
+  /// Called in the order added, so a constraint may correct what its beam transferred.
+  virtual void transferState(State& s) const {}
+
   /// Adds simple geometry for visualisation.
   virtual void draw(const Eval&, Drawing&) const {}
 

@@ -15,7 +15,7 @@ CoordId DofMap::addCoordinates(int n, const CoordinateOwner* owner) {
 
 MultId DofMap::addMultipliers(int n, const CoordinateOwner* owner) {
   require(!finalized_, "DofMap::addMultipliers after finalize()");
-  const MultId first = nMult();
+  const MultId first = static_cast<MultId>(mults_.size());
   for (int i = 0; i < n; ++i) mults_.push_back({owner, i, -1});
   return first;
 }
@@ -34,22 +34,46 @@ void DofMap::drive(CoordId c, TimeFunctionPtr f, const std::string& by, LoadCont
 
 void DofMap::finalize() {
   require(!finalized_, "DofMap::finalize called twice");
+  number();
+  finalized_ = true;
+}
+
+void DofMap::renumber() {
+  require(finalized_, "DofMap::renumber before finalize()");
+  number();
+}
+
+void DofMap::number() {
   nFree_ = 0;
   nDriven_ = 0;
+  nActiveMult_ = 0;
   for (const Coord& c : coords_) (c.driver ? nDriven_ : nFree_)++;
-  int nextFree = 0, nextDriven = nFree_ + nMult();
+  for (const Mult& m : mults_) nActiveMult_ += m.active ? 1 : 0;
+  int nextFree = 0, nextMult = nFree_, nextDriven = nFree_ + nMult();
   owner_of_index_.assign(size(), 0);
+  drivenList_.clear();
   for (CoordId id = 0; id < nCoords(); ++id) {
     Coord& c = coords_[id];
     c.index = c.driver ? nextDriven++ : nextFree++;
     owner_of_index_[c.index] = id;
     if (c.driver) drivenList_.push_back({c.index, c.driver.get(), c.control});
   }
-  for (MultId m = 0; m < nMult(); ++m) {
-    mults_[m].index = nFree_ + m;
-    owner_of_index_[mults_[m].index] = -m - 1;
+  for (MultId m = 0; m < static_cast<MultId>(mults_.size()); ++m) {
+    mults_[m].index = mults_[m].active ? nextMult++ : -1;
+    if (mults_[m].active) owner_of_index_[mults_[m].index] = -m - 1;
   }
-  finalized_ = true;
+}
+
+std::vector<int> DofMap::coordinateIndices() const {
+  std::vector<int> ix;
+  for (const Coord& c : coords_) ix.push_back(c.index);
+  return ix;
+}
+
+std::vector<int> DofMap::multiplierIndices() const {
+  std::vector<int> ix;
+  for (const Mult& m : mults_) ix.push_back(m.index);
+  return ix;
 }
 
 std::vector<int> DofMap::rateFromConstraints() const {

@@ -51,9 +51,24 @@ class DofMap {
   /// Assigns unified indices. Free coordinates keep their creation order.
   void finalize();
   bool finalized() const { return finalized_; }
+  /// Switches multiplier m off (no unified index, no row) or on again. A component whose
+  /// constraint count changes with its discretization (a guide over a domain that grows
+  /// and shrinks, docs/theory.md §T-14.4) creates the most it can need once and switches
+  /// them; the change takes effect at renumber().
+  void setMultiplierActive(MultId m, bool active) { mults_.at(m).active = active; }
+  bool multiplierActive(MultId m) const { return mults_.at(m).active; }
+  /// Assigns unified indices again after multipliers were switched (a topology event);
+  /// coordinates keep their ids, their indices may move.
+  void renumber();
+  /// Unified index of every coordinate id (-1 before finalize), for transferring a state
+  /// across renumber().
+  std::vector<int> coordinateIndices() const;
+  /// Unified index of every multiplier id (-1 when inactive).
+  std::vector<int> multiplierIndices() const;
 
   int nFree() const { return nFree_; }
-  int nMult() const { return static_cast<int>(mults_.size()); }
+  /// Number of active multipliers (rows of constraint equations).
+  int nMult() const { return nActiveMult_; }
   int nDriven() const { return nDriven_; }
   int nCoords() const { return static_cast<int>(coords_.size()); }
   /// Size of the Newton system, nFree + nMult.
@@ -62,6 +77,7 @@ class DofMap {
   int size() const { return nCoords() + nMult(); }
 
   int index(CoordId c) const { return coords_.at(c).index; }
+  /// Unified index of multiplier m; -1 when it is switched off.
   int multIndex(MultId m) const { return mults_.at(m).index; }
   bool isMultiplierIndex(int i) const { return i >= nFree_ && i < nFree_ + nMult(); }
 
@@ -90,14 +106,16 @@ class DofMap {
     const CoordinateOwner* owner;
     int local;
     int index = -1;
+    bool active = true;
   };
+  void number();
   std::vector<Coord> coords_;
   std::vector<Mult> mults_;
   std::vector<Driven> drivenList_;
   std::vector<int> owner_of_index_;
   std::map<const CoordinateOwner*, int>
       ownedCount_;  // local numbering continues across calls  // unified index -> coord id (>=0) or -(mult id)-1
-  int nFree_ = 0, nDriven_ = 0;
+  int nFree_ = 0, nDriven_ = 0, nActiveMult_ = 0;
   bool finalized_ = false;
 };
 

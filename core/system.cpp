@@ -37,9 +37,44 @@ Component* System::find(const std::string& name) const {
 void System::finalize() {
   for (auto& c : components_) asComponent(*c, [&] { c->prepare(dofs_); });
   dofs_.finalize();
+  bindAll();
+}
+
+void System::bindAll() {
   assembler_ = SparseAssembler(dofs_.nUnknowns());
   for (auto& c : components_) asComponent(*c, [&] { c->bind(dofs_, assembler_); });
   assembler_.finalize();
+}
+
+bool System::topologyDue(const Eval& e) {
+  bool due = false;
+  for (auto& c : components_) due = c->planTopology(e) || due;  // every component plans
+  return due;
+}
+
+std::vector<std::string> System::adaptTopology(State& s) {
+  require(finalized(), "System::adaptTopology before finalize()");
+  std::vector<std::string> log;
+  const std::vector<int> oldCoord = dofs_.coordinateIndices(), oldMult = dofs_.multiplierIndices();
+  const Eval before = s.eval();
+  for (auto& c : components_) c->adaptTopology(before, dofs_, log);
+  dofs_.renumber();
+  bindAll();
+  State n(size());
+  n.t = s.t;
+  n.loadFactor = s.loadFactor;
+  const std::vector<int> newCoord = dofs_.coordinateIndices(), newMult = dofs_.multiplierIndices();
+  for (std::size_t id = 0; id < newCoord.size(); ++id) {
+    n.z[newCoord[id]] = s.z[oldCoord[id]];
+    n.zd[newCoord[id]] = s.zd[oldCoord[id]];
+    n.zdd[newCoord[id]] = s.zdd[oldCoord[id]];
+  }
+  for (std::size_t id = 0; id < newMult.size(); ++id)
+    if (newMult[id] >= 0 && oldMult[id] >= 0) n.z[newMult[id]] = s.z[oldMult[id]];
+  applyDriven(n);
+  for (const auto& c : components_) c->transferState(n);
+  s = std::move(n);
+  return log;
 }
 
 State System::makeState(double t, bool check) const {

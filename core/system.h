@@ -62,6 +62,14 @@ class System {
   /// Assembles the iteration matrix into matrix() (pattern fixed at finalize()).
   void jacobian(const Eval& e, const JacobianCoefficients& c);
   const CscMatrix& matrix() const { return assembler_.matrix(); }
+  /// Asks every component whether a topology event is due at e (Component::planTopology).
+  bool topologyDue(const Eval& e);
+  /// Performs a topology event at s (docs/theory.md §T-14): every component adapts its
+  /// discretization, coordinates and multipliers are numbered and bound again, and s is
+  /// carried into the new layout (coordinates by id; multipliers by id while active, 0
+  /// when new; then each component's transferState). Accelerations and multipliers are
+  /// not consistent afterwards: the caller restarts its integrator. Returns the log.
+  std::vector<std::string> adaptTopology(State& s);
   /// Throws NumericalError if any component reports an invalid state.
   void checkState(const Eval& e) const;
   /// Total kinetic and strain energy [J].
@@ -71,6 +79,7 @@ class System {
 
  private:
   void addComponent(std::unique_ptr<Component> c);
+  void bindAll();
   DofMap dofs_;
   std::vector<std::unique_ptr<Component>> components_;
   SparseAssembler assembler_;

@@ -67,6 +67,10 @@ class Beam2D : public Component, public Attachable {
   virtual std::array<double, 2> toGlobal(double u1, double u2) const { return {u1, u2}; }
   /// Reference angle of element e [rad] (0 for SlidingBeam2D, whose frame is its own).
   virtual double elementAngle(int e) const { return 0.0; }
+  /// Records that `by` refers to elements or interior nodes by number, so that the
+  /// element numbering must not change (a sliding beam's topology events, docs/theory.md
+  /// §T-14.1; a material beam never changes it).
+  virtual void pinMesh(const std::string& by) const {}
   /// ∂ξ/∂X of element e at the current state (1 for material elements).
   double jacobianOf(int e, const Eval& ev) const;
   /// Section forces (N [N], Q [N], M [N m]) of element e at its midpoint.

@@ -1,5 +1,6 @@
 #include "elements/sliding_beam2d.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,36 +19,47 @@ SlidingBeam2D::SlidingBeam2D(std::string name, const BeamSection& section, const
   if (specs.empty()) throw InputError(who + ": needs at least one domain");
   irho_[0] = irho_[1] = section.rhoA;
   irho_[2] = section.rhoI;
-  std::vector<double> xi{0.0};
-  double x = 0;
+  std::vector<int> counts;
   for (const DomainSpec& d : specs) {
     if (!(d.length > 0) || !std::isfinite(d.length))
       throw InputError(who + ": domain '" + d.name + "' length must be positive");
-    if (d.elements < 1) throw InputError(who + ": domain '" + d.name + "' needs at least one element");
-    Domain dom{d.name, x, x + d.length, static_cast<int>(consts_.size()), d.elements};
-    for (int e = 0; e < d.elements; ++e) {
-      const double xa = x + d.length * e / d.elements;
-      const double xb = (e + 1 == d.elements) ? x + d.length : x + d.length * (e + 1) / d.elements;
-      xi.push_back(xb);
-      consts_.push_back(SlidingElementConstants::make(xa, xb, dom.xi0, dom.xi1));
-    }
-    x += d.length;
-    X0_.push_back(d.X0 ? *d.X0 : dom.xi0);
-    domains_.push_back(dom);
+    if (d.elements < 0) throw InputError(who + ": domain '" + d.name + "' needs a non-negative element count");
+    domains_.push_back({d.name, 0, 0, 0, 0});
+    specXi_.push_back(d.length);
+    counts.push_back(d.elements);
+  }
+  const int n = static_cast<int>(specs.size());
+  mortal_.assign(n, false);
+  for (int i = 0; i < n; ++i)
+    if (counts[i] == 0 && ((i != 0 && i != n - 1) || n < 2))
+      throw InputError(who + ": domain '" + specs[i].name +
+                       "' has no elements; only an outer domain next to another may start empty "
+                       "(docs/theory.md §T-14.4)");
+  // Initial boundary values: an empty domain's boundaries coincide with its outer end.
+  double x = 0;
+  for (int i = 0; i < n; ++i) {
+    X0_.push_back(specs[i].X0 ? *specs[i].X0 : x);
+    x += specs[i].length;
   }
   X0_.push_back(endX0 ? *endX0 : x);
-  for (std::size_t k = 1; k < X0_.size(); ++k)
-    if (!(X0_[k] > X0_[k - 1]))
+  if (counts.front() == 0) X0_[1] = X0_[0];
+  if (counts.back() == 0) X0_[n - 1] = X0_[n];
+  for (int k = 1; k <= n; ++k)
+    if (!(X0_[k] > X0_[k - 1]) && counts[k - 1] > 0)
       throw InputError(who + ": initial boundary values X0 must increase (domain '" + domains_[k - 1].name +
                        "' would have non-positive material length)");
-  createNodes(dofs, xi);
-  for (int d = 0, e = 0; d < numDomains(); ++d)
-    for (int k = 0; k < domains_[d].numElements; ++k, ++e) elements_.push_back({e, e + 1, consts_[e].h, d});
+  std::vector<bool> live(n);
+  for (int i = 0; i < n; ++i) live[i] = counts[i] > 0;
+  if (std::none_of(live.begin(), live.end(), [](bool b) { return b; }))
+    throw InputError(who + ": every domain is empty; at least one needs elements");
+  createNodes(dofs, nodeXi(boundaryXiFor(live), counts));
+  layOut(boundaryXiFor(live), counts);
   boundary0_ = dofs.addCoordinates(numBoundaries(), this);
   mode_.assign(numBoundaries(), BoundaryMode::Fixed);
   kinematic_.assign(numBoundaries(), nullptr);
   claimedBy_.assign(numBoundaries(), "");
   Xd0_.assign(numBoundaries(), std::nullopt);
+  setRereferencing({});
 }
 
 int SlidingBeam2D::domainIndex(const std::string& n) const {
@@ -95,6 +107,15 @@ void SlidingBeam2D::prepare(DofMap& dofs) {
 
 void SlidingBeam2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
   bindNodes(dofs);
+  // A prescription of a node other than the two ends refers to it by number (§T-14.1).
+  for (int n = 1; n + 1 < numNodes(); ++n)
+    for (int c = 0; c < 3; ++c)
+      if (dofs.isDriven(coord(n, c)) && pins_.empty()) pinMesh("a prescription of node " + std::to_string(n));
+  const bool thresholdsGiven = reref_.ratioGiven || reref_.minLength || reref_.birthLength;
+  if (!pins_.empty() && thresholdsGiven && reref_.ratio > 0)
+    throw InputError("slidingBeam '" + name() + "': its mesh cannot be re-referenced: " + pins_.front() +
+                     " refers to an element or an interior node by number (docs/theory.md §T-14.1); remove the "
+                     "re-referencing attributes or attach at a domain boundary or an end");
   boundaryIdx_.resize(numBoundaries());
   for (int k = 0; k < numBoundaries(); ++k) boundaryIdx_[k] = dofs.index(boundaryCoord(k));
   elemIdx_.resize(numElements());
@@ -179,13 +200,20 @@ ElementEnergy SlidingBeam2D::energy(const Eval& ev) const {
 
 void SlidingBeam2D::checkState(const Eval& ev) const {
   for (int i = 0; i < numDomains(); ++i) {
+    if (!alive(i)) continue;
     const double l = domainLength(i, ev), l0 = domains_[i].xi1 - domains_[i].xi0;
-    if (!(l > collapseRatio_ * l0)) {
+    // A mortal domain is removed before it degenerates (§T-14.3); only inversion is an error.
+    const double floor = mortal_[i] ? 0.0 : collapseRatio_ * l0;
+    if (!(l > floor)) {
       std::ostringstream os;
       os << "slidingBeam '" << name() << "': domain '" << domains_[i].name << "' "
-         << (l <= 0 ? "inverted" : "collapsed") << ": material length " << l << " m is below " << collapseRatio_
-         << " of its reference length " << l0
-         << " m; the stretched-coordinate map is singular (docs/theory.md §T-4, last note)";
+         << (l <= 0 ? "inverted" : "collapsed") << ": material length " << l << " m";
+      if (mortal_[i])
+        os << " within one step; it vanishes below minDomainLength = " << deathLength_
+           << " m, which must exceed the length the boundary travels in a step (docs/theory.md §T-14.3)";
+      else
+        os << " is below " << collapseRatio_ << " of its reference length " << l0
+           << " m; the stretched-coordinate map is singular (docs/theory.md §T-4, last note)";
       throw NumericalError(os.str(), ev.t);
     }
   }
@@ -199,7 +227,7 @@ std::string SlidingBeam2D::coordinateLabel(int i) const {
 
 double SlidingBeam2D::materialCoordinate(double xi, const Eval& ev) const {
   int d = 0;
-  while (d + 1 < numDomains() && xi > domains_[d].xi1) ++d;
+  while (d + 1 < numDomains() && (xi > domains_[d].xi1 || !alive(d))) ++d;
   const Domain& D = domains_[d];
   const double Xa = ev.z[boundaryIdx_[d]], Xb = ev.z[boundaryIdx_[d + 1]];
   return Xa + (xi - D.xi0) * (Xb - Xa) / (D.xi1 - D.xi0);
@@ -244,6 +272,7 @@ std::array<double, 2> SlidingBeam2D::toGlobal(double u1, double u2) const {
 Attachment SlidingBeam2D::attachmentAt(double xi) const {
   const int n = nodeAt(xi);
   if (n < 0) throw InputError(typeName() + " '" + name() + "': xi = " + std::to_string(xi) + " is not a node");
+  if (n != 0 && n + 1 != numNodes()) pinMesh("a marker at node " + std::to_string(n));
   const int d = n == 0 ? 0 : element(n - 1).domain;
   const Domain& D = domains_[d];
   const double w = (node(n).xi - D.xi0) / (D.xi1 - D.xi0);

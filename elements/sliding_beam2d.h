@@ -20,8 +20,18 @@ class SlidingBeam2D final : public Beam2D {
   struct DomainSpec {
     std::string name;
     double length;             ///< reference length l_i0 in ξ [m]
-    int elements;              ///< element count (≥ 1)
+    int elements;              ///< element count (≥ 1; 0: an outer domain that starts empty, §T-14.4)
     std::optional<double> X0;  ///< initial X_i of the domain's start; default ξ_i
+  };
+  /// Thresholds of the topology events (docs/theory.md §T-14). Lengths are material [m];
+  /// unset ones are fractions of the mean element length h̄ = (X_end − X_0)/N at the start.
+  struct Rereferencing {
+    /// Elements are redistributed between the domains when the longest element material
+    /// length exceeds `ratio` times the shortest (and the redistribution changes a count).
+    double ratio = 50;
+    bool ratioGiven = false;           ///< set explicitly (then a pinned mesh is an error)
+    std::optional<double> minLength;   ///< a mortal domain dies below it; default 0.1 h̄
+    std::optional<double> birthLength; ///< an empty domain is born at it; default 0.5 h̄
   };
   struct Domain {
     std::string name;
@@ -67,6 +77,37 @@ class SlidingBeam2D final : public Beam2D {
   /// fraction of its reference length (default 1e-3).
   void setCollapseRatio(double r) { collapseRatio_ = r; }
 
+  /// Topology events (docs/theory.md §T-14).
+  void setRereferencing(const Rereferencing& r);
+  const Rereferencing& rereferencing() const { return reref_; }
+  /// Domain i has elements (an empty domain has none and zero ξ-length).
+  bool alive(int i) const { return domains_.at(i).numElements > 0; }
+  /// Marks outer domain i as one that may vanish and reappear (a guide at its inner
+  /// boundary answers for it). Throws InputError for an interior domain.
+  void setMortal(int i, const std::string& by);
+  bool mortal(int i) const { return mortal_.at(i); }
+  /// Material length below which a mortal domain dies, and at which one is born [m].
+  double deathLength() const { return deathLength_; }
+  double birthLength() const { return birthLength_; }
+  /// Requests for the next event: mortal domain i vanishes, or empty domain i reappears
+  /// with its inner boundary at material X with rate Xdot [m, m/s].
+  void requestDeath(int i);
+  void requestBirth(int i, double X, double Xdot);
+  /// The element numbering must not change (something refers to an element or an
+  /// interior node by number); `by` names it. Re-referencing is then off for this beam,
+  /// and an error when its thresholds were set explicitly.
+  void pinMesh(const std::string& by) const override;
+  bool meshPinned() const { return !pins_.empty(); }
+  /// ξ of the material point X at e (in its live domain), NaN outside the beam.
+  double xiOfMaterial(double X, const Eval& e) const;
+  /// The outer boundary at the far end of mortal domain i (0 or numDomains()).
+  int outerBoundaryOf(int i) const { return i == 0 ? 0 : numDomains(); }
+  /// Element material length ratio (longest/shortest) over the live domains at e.
+  double elementLengthRatio(const Eval& e) const;
+  bool planTopology(const Eval& e) override;
+  void adaptTopology(const Eval& e, DofMap& dofs, std::vector<std::string>& log) override;
+  void transferState(State& s) const override;
+
   /// Ablation of transport terms (tests only, see SlidingTerms).
   void setOmittedTerms(unsigned omit) { omit_ = omit; }
   const double* inertia() const { return irho_; }
@@ -101,6 +142,15 @@ class SlidingBeam2D final : public Beam2D {
  private:
   // r += the element residuals, or their magnitudes (addResidualScale).
   void assembleResidual(const Eval& e, double* r, bool magnitudes) const;
+  // Rebuilds domains, elements and node ξ from the boundary ξ values and the counts.
+  void layOut(const std::vector<double>& boundaryXi, const std::vector<int>& counts);
+  // Boundary ξ values when the domains marked live have elements: an empty domain's
+  // ξ-range belongs to its neighbour (docs/theory.md §T-14.4).
+  std::vector<double> boundaryXiFor(const std::vector<bool>& live) const;
+  // Node ξ values of that layout.
+  static std::vector<double> nodeXi(const std::vector<double>& boundaryXi, const std::vector<int>& counts);
+  // Element counts proportional to the material lengths of the live domains.
+  std::vector<int> balancedCounts(const std::vector<double>& lengths, const std::vector<bool>& live) const;
   void gather8(int e, const double* v, double* out) const {
     const auto& ix = elemIdx_[e];
     for (int i = 0; i < 8; ++i) out[i] = v[ix[i]];
@@ -119,6 +169,21 @@ class SlidingBeam2D final : public Beam2D {
   double irho_[3];
   double ox_, oy_, cb_, sb_;
   double collapseRatio_ = 1e-3;
+  Rereferencing reref_;
+  std::vector<double> specXi_;  // the scene's ξ-length of each domain (restored at birth)
+  std::vector<bool> mortal_;
+  mutable std::vector<std::string> pins_;
+  double deathLength_ = 0, birthLength_ = 0;
+  std::vector<int> deaths_;
+  struct Birth {
+    int domain;
+    double X, Xdot;
+  };
+  std::vector<Birth> births_;
+  // What the last event carried over: per node (u1, u2, θ, their rates), per boundary (X, Ẋ).
+  std::vector<std::array<double, 6>> nodeValues_;
+  std::vector<std::array<double, 2>> boundaryValues_;
+  bool rebalance_ = false, transferPending_ = false;
   mutable std::vector<double> buffer_;  // per-element results of the parallel loops
   unsigned omit_ = 0;
 };

@@ -19,7 +19,16 @@ void EnergyAccount::start(const System& sys, const State& s) {
   strain_ = en.strain;
   e0_ = kinetic_ + strain_;
   for (double& w : work_) w = 0;
+  transfer_ = 0;
   started_ = true;
+}
+
+void EnergyAccount::event(const System& sys, const State& s, double dE) {
+  snapshot(sys, s, prev_);
+  const ElementEnergy en = sys.energy(s.eval());
+  kinetic_ = en.kinetic;
+  strain_ = en.strain;
+  transfer_ += dE;
 }
 
 void EnergyAccount::update(const System& sys, const State& s, bool energies) {
@@ -51,6 +60,8 @@ void EnergyAccount::update(const System& sys, const State& s, bool energies) {
   std::swap(prev_, cur_);
 }
 
-double EnergyAccount::balance() const { return kinetic_ + strain_ - e0_ - (work_[1] + work_[2] + work_[3]); }
+double EnergyAccount::balance() const {
+  return kinetic_ + strain_ - e0_ - (work_[1] + work_[2] + work_[3]) - transfer_;
+}
 
 }  // namespace slidebeam

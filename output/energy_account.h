@@ -27,10 +27,15 @@ class EnergyAccount {
   /// with `energies` false they keep their last values until the next update with true.
   void update(const System& sys, const State& s, bool energies = true);
 
+  /// After a topology event at s that changed T + W_int by dE [J] (docs/theory.md
+  /// §T-14.5): dE goes to the transfer channel, and the work increments start again at s.
+  void event(const System& sys, const State& s, double dE);
   double kinetic() const { return kinetic_; }
+  /// Total energy change of topology events [J].
+  double transfer() const { return transfer_; }
   double strain() const { return strain_; }
   double work(WorkChannel ch) const { return work_[static_cast<int>(ch)]; }
-  /// (T + W_int) − (T + W_int)(start) − all work: zero for an exact balance [J].
+  /// (T + W_int) − (T + W_int)(start) − all work − transfer: zero for an exact balance [J].
   double balance() const;
   bool started() const { return started_; }
   /// The full residual at the last state started or updated with (sensors reuse it).
@@ -46,6 +51,7 @@ class EnergyAccount {
   Snapshot prev_, cur_;  // cur_ is scratch: the buffers are reused every step
   double kinetic_ = 0, strain_ = 0, e0_ = 0;
   double work_[4] = {0, 0, 0, 0};
+  double transfer_ = 0;
   bool started_ = false;
 };
 

@@ -119,6 +119,10 @@ void Output::pathIncrement(const State& s, int k) {
   pathVtk_->write(static_cast<double>(k), d);
 }
 
+void Output::topologyEvent(const State& s, double dE) {
+  if (needEnergy_) energy_.event(sys_, s, dE);
+}
+
 void Output::finish(const State& s) {
   if (lastFrameT_ != s.t && s.z.allFinite()) writeFrame(s);
   if (vtk_) vtk_->flush();

@@ -43,6 +43,9 @@ class Output {
   void pathIncrement(const State& s, int k);
   /// An accepted time step.
   void step(const State& s);
+  /// A topology event at s (after it) changed kinetic + strain energy by dE [J]: the
+  /// energy account books it as its own channel and restarts its work increments.
+  void topologyEvent(const State& s, double dE);
   /// Writes a last VTK frame if the last state was not written (interrupted runs too).
   void finish(const State& s);
 

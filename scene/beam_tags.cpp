@@ -84,7 +84,7 @@ void slidingBeamTag(const Tag& t, SceneBuilder& b) {
     for (const auto& o : doms)
       if (o.name == d.name) c.fail("name", "domain name '" + d.name + "' is used twice");
     d.length = c.positive("length");
-    d.elements = c.integer("elements", 1);
+    d.elements = c.integer("elements", 0);  // 0: an outer domain that starts empty (§T-14.4)
     if (d.elements > kMaxElements) c.fail("elements", "more than " + std::to_string(kMaxElements) + " elements");
     if (c.has("X0")) d.X0 = c.number("X0");
     c.finish();
@@ -105,6 +105,20 @@ void slidingBeamTag(const Tag& t, SceneBuilder& b) {
   if (t.has("endX0")) endX0 = t.number("endX0");
   auto beam = std::make_unique<SlidingBeam2D>(name, sec, doms, endX0, origin[0], origin[1], angle, b.dofs());
   if (t.has("collapseRatio")) beam->setCollapseRatio(t.positive("collapseRatio"));
+  // Topology events (docs/theory.md §T-14, docs/scene-format.md).
+  SlidingBeam2D::Rereferencing r;
+  if (t.has("remeshRatio")) {
+    r.ratio = t.number("remeshRatio");
+    r.ratioGiven = true;
+    if (!(r.ratio == 0 || r.ratio > 1)) t.fail("remeshRatio", "must be above 1 (or 0: never re-reference)");
+  }
+  if (t.has("minDomainLength")) r.minLength = t.positive("minDomainLength");
+  if (t.has("birthLength")) r.birthLength = t.positive("birthLength");
+  try {
+    beam->setRereferencing(r);
+  } catch (const InputError& e) {
+    t.fail(t.has("birthLength") ? "birthLength" : "minDomainLength", e.what());
+  }
   b.model().add(std::move(beam));
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace slidebeam {
 namespace {
@@ -113,20 +114,42 @@ bool PathFollowingAnalysis::run(System& sys, State& s, Output& out, RunControl& 
 }
 
 bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
-  TimeIntegrator ti(sys, opt_);
-  CounterRecord<TimeIntegrator> record(ti, rc.counters);
-  ti.initialize(s);
-  out.dynamicStart(s, tEnd_);
   const double tStart = s.t;
-  return ti.run(
-      s, tEnd_,
-      [&](const State& x) {
-        const auto w = Clock::now();
-        out.step(x);
-        record.outputSeconds += seconds(w);
-        if (rc.progress) rc.progress((x.t - tStart) / (tEnd_ - tStart), x.t);
-      },
-      rc.stop);
+  auto accepted = [&](const State& x, CounterRecord<TimeIntegrator>& record) {
+    const auto w = Clock::now();
+    out.step(x);
+    record.outputSeconds += seconds(w);
+    if (rc.progress) rc.progress((x.t - tStart) / (tEnd_ - tStart), x.t);
+  };
+  auto pause = [&](const State& x) { return sys.topologyDue(x.eval()); };
+  // A topology event (docs/theory.md §T-14) ends one integrator's run: the system is
+  // re-laid out, the state carried over, and a fresh integrator restarts from it with
+  // consistent accelerations and multipliers (§T-8.3), as at the start of a run.
+  bool due = pause(s);
+  for (bool first = true;; first = false) {
+    if (due) topologyEvent(sys, s, out, rc.counters);
+    TimeIntegrator ti(sys, opt_);
+    CounterRecord<TimeIntegrator> record(ti, rc.counters);
+    ti.initialize(s);
+    if (first) out.dynamicStart(s, tEnd_);
+    if (!ti.run(s, tEnd_, [&](const State& x) { accepted(x, record); }, rc.stop, pause)) return false;
+    if (!(s.t < tEnd_)) return true;
+    due = true;
+  }
+}
+
+void DynamicAnalysis::topologyEvent(System& sys, State& s, Output& out, RunCounters& c) {
+  const ElementEnergy before = sys.energy(s.eval());
+  const std::vector<std::string> log = sys.adaptTopology(s);
+  const ElementEnergy after = sys.energy(s.eval());
+  const double dE = after.kinetic + after.strain - before.kinetic - before.strain;
+  ++c.topologyEvents;
+  c.transferEnergy += dE;
+  char t[64];
+  std::snprintf(t, sizeof t, "t = %.9g s: ", s.t);
+  for (const std::string& line : log)
+    if (c.topologyLog.size() < 1000) c.topologyLog.push_back(t + line);
+  out.topologyEvent(s, dE);
 }
 
 }  // namespace slidebeam

@@ -207,7 +207,7 @@ void TimeIntegrator::step(State& s, double h) {
 }
 
 bool TimeIntegrator::run(State& s, double tEnd, const std::function<void(const State&)>& accepted,
-                         const std::atomic<bool>* stop) {
+                         const std::atomic<bool>* stop, const std::function<bool(const State&)>& pause) {
   const double t0 = s.t;
   const long n = std::lround(std::floor((tEnd - t0) / opt_.dt + 1e-9));
   for (long k = 1; k <= n; ++k) {
@@ -215,6 +215,7 @@ bool TimeIntegrator::run(State& s, double tEnd, const std::function<void(const S
     s.t = t0 + k * opt_.dt;
     if (accepted) accepted(s);
     if (stop && stop->load()) return false;
+    if (pause && tEnd - s.t > 1e-9 * opt_.dt && pause(s)) return true;
   }
   // When tEnd is not reached in whole steps, a last, shorter step lands on it.
   const double rest = tEnd - s.t;

@@ -50,9 +50,10 @@ class TimeIntegrator {
   void step(State& s, double h);
   /// Calls step() until tEnd, calling `accepted` after each step; when tEnd − t0 is not
   /// a whole number of steps (to 1e-9 dt), the last step is shortened to land on tEnd.
-  /// Returns early, with false, when *stop becomes true.
+  /// Returns early, with false, when *stop becomes true; returns true early, with s.t
+  /// before tEnd, after a step at which `pause` answers true (a topology event is due).
   bool run(State& s, double tEnd, const std::function<void(const State&)>& accepted,
-           const std::atomic<bool>* stop = nullptr);
+           const std::atomic<bool>* stop = nullptr, const std::function<bool(const State&)>& pause = {});
   const IntegratorStats& stats() const;
   const IntegratorOptions& options() const { return opt_; }
 

@@ -27,6 +27,7 @@ DistributedLoad::DistributedLoad(std::string name, const Beam2D& beam, int first
                                  std::array<double, 3> value, TimeFunctionPtr scale)
     : Load(std::move(name), std::move(scale)), beam_(beam), e0_(firstElement), e1_(lastElement) {
   require(e0_ >= 0 && e1_ < beam.numElements() && e0_ <= e1_, "DistributedLoad: bad element range");
+  if (e0_ != 0 || e1_ != beam.numElements() - 1) beam.pinMesh("distributedLoad '" + this->name() + "' on part of it");
   const auto fb = beam.toBeamFrame(value[0], value[1]);
   f_[0] = fb[0];
   f_[1] = fb[1];

@@ -90,11 +90,13 @@ TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
   EXPECT_NE(h.err.find("attribute 'maxHalvings': at most 20"), std::string::npos) << h.err;
 }
 
+// A domain that no guide answers for (the right span under a load driven past the
+// bridge's end) collapses: the run stops with the reason, never a crash or NaN. (A domain
+// outside a guide vanishes instead: tests/integration/test_deployment.cpp.)
 TEST(Robustness, CollapsingDomainStops) {
-  const auto r =
-      runCli(test::sourcePath("models/paper/sliding_spaghetti.xml"), "--set n_in=2 --set n_out=10 --set tEnd=7");
+  const auto r = runCli(test::sourcePath("models/benchmarks/moving_load_bridge.xml"), "--set x1=10.5 --set n=16 --set v=2");
   EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("domain 'outside' collapsed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("domain 'right' collapsed"), std::string::npos) << r.err;
   EXPECT_NE(r.runJson.find("\"status\": \"failed\""), std::string::npos);
 }
 
