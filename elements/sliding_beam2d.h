@@ -28,10 +28,10 @@ class SlidingBeam2D final : public Beam2D {
   struct Rereferencing {
     /// Elements are redistributed between the domains when the longest element material
     /// length exceeds `ratio` times the shortest (and the redistribution changes a count).
-    double ratio = 50;
+    double ratio = 20;
     bool ratioGiven = false;           ///< set explicitly (then a pinned mesh is an error)
-    std::optional<double> minLength;   ///< a mortal domain dies below it; default 0.1 h̄
-    std::optional<double> birthLength; ///< an empty domain is born at it; default 0.5 h̄
+    std::optional<double> minLength;   ///< a mortal domain dies below it; default h̄
+    std::optional<double> birthLength; ///< an empty domain is born at it; default 2 h̄
   };
   struct Domain {
     std::string name;

@@ -90,7 +90,7 @@ void SlidingBeam2D::setRereferencing(const Rereferencing& r) {
   if (!(r.ratio == 0 || r.ratio > 1) || !std::isfinite(r.ratio))
     throw InputError(who + ": remeshRatio must be above 1 (or 0: no re-referencing)");
   const double hbar = (X0_.back() - X0_.front()) / numElements();
-  const double death = r.minLength.value_or(0.1 * hbar), birth = r.birthLength.value_or(0.5 * hbar);
+  const double death = r.minLength.value_or(hbar), birth = r.birthLength.value_or(2 * hbar);
   if (!(death > 0) || !std::isfinite(death)) throw InputError(who + ": minDomainLength must be positive");
   if (!(birth > death) || !std::isfinite(birth))
     throw InputError(who + ": birthLength must exceed minDomainLength (a domain born shorter than the length at "
@@ -228,7 +228,10 @@ void SlidingBeam2D::adaptTopology(const Eval& e, DofMap&, std::vector<std::strin
     to.X.push_back(j == 0 ? X[0] : (j == N ? X[n] : X[d] + w * (X[d + 1] - X[d])));
     to.Xdot.push_back(V[d] + w * (V[d + 1] - V[d]));
   }
-  transferStretched(from, to);
+  std::vector<std::array<int, 2>> segments;  // the new nodes of each live domain
+  for (int d = 0, j = 0; d < n; j += counts[d++])
+    if (counts[d] > 0) segments.push_back({j, j + counts[d]});
+  transferStretched(from, to, segments);
   layOut(b, counts);
   nodeValues_.resize(N + 1);
   for (int j = 0; j <= N; ++j)

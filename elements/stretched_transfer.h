@@ -22,6 +22,18 @@ struct StretchedNodes {
 
 /// Fills `to.u`, `to.udot` from `from` at the nodes `to.X`, `to.Xdot`. `from.X` must
 /// increase; a new X outside [from.X.front(), from.X.back()] (round-off) is clamped.
-void transferStretched(const StretchedNodes& from, StretchedNodes& to);
+/// Within each segment [first, last] of new nodes (a domain) the positions are rebuilt
+/// from the old strains instead (strainConserving, (T-61)).
+void transferStretched(const StretchedNodes& from, StretchedNodes& to,
+                       const std::vector<std::array<int, 2>>& segments = {});
+
+/// Rebuilds the positions (u1, u2) of the interior nodes of segment [first, last] of
+/// `to` so that every new element carries the old axial and shear strains averaged over
+/// its material span, ε̄ and γ̄ (docs/theory.md (T-61)): chords ΔX R(θ̄)(1 + ε̄, γ̄) from
+/// the segment's first node, closed on its last node by a uniform axial strain and a
+/// rotation bump c·6s(1 − s) that vanishes at both ends. Interpolating u1, u2 and θ
+/// separately would leave O(h²) strains that the stiff axial and shear rigidities turn
+/// into large spurious energies; bending (EI κ², κ = θ') keeps the interpolated θ.
+void conserveStrains(const StretchedNodes& from, StretchedNodes& to, int first, int last);
 
 }  // namespace slidebeam

@@ -121,7 +121,8 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     record.outputSeconds += seconds(w);
     if (rc.progress) rc.progress((x.t - tStart) / (tEnd_ - tStart), x.t);
   };
-  auto pause = [&](const State& x) { return sys.topologyDue(x.eval()); };
+  bool paused = false;
+  auto pause = [&](const State& x) { return paused = sys.topologyDue(x.eval()); };
   // A topology event (docs/theory.md §T-14) ends one integrator's run: the system is
   // re-laid out, the state carried over, and a fresh integrator restarts from it with
   // consistent accelerations and multipliers (§T-8.3), as at the start of a run.
@@ -132,8 +133,9 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     CounterRecord<TimeIntegrator> record(ti, rc.counters);
     ti.initialize(s);
     if (first) out.dynamicStart(s, tEnd_);
+    paused = false;
     if (!ti.run(s, tEnd_, [&](const State& x) { accepted(x, record); }, rc.stop, pause)) return false;
-    if (!(s.t < tEnd_)) return true;
+    if (!paused) return true;  // tEnd reached
     due = true;
   }
 }

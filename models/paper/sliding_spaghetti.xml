@@ -25,6 +25,6 @@
   <sensor name="retrieval" beam="beam" xi="0" fields="u1"/>
   <sensor name="outside" beam="beam" domain="outside" fields="length"/>
   <static loadSteps="10"/>
-  <dynamic integrator="trapezoidal" dt="dt" tEnd="tEnd"/>
+  <dynamic integrator="trapezoidal" dt="dt" tEnd="tEnd" maxHalvings="8"/>
   <output vtkEvery="0.05"/>
 </scene>
