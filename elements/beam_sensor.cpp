@@ -12,7 +12,7 @@ BeamSensor::BeamSensor(std::string name, const Beam2D& beam, Where where, double
     : Sensor(std::move(name)), beam_(beam), where_(where), value_(value), fields_(std::move(fields)) {}
 
 std::vector<std::string> BeamSensor::validFields(Where w) {
-  if (w == Where::Domain) return {"length"};
+  if (w == Where::Domain) return {"length", "elements"};
   return {"u1", "u2", "theta", "X", "x", "y"};
 }
 
@@ -50,7 +50,11 @@ double BeamSensor::locate(const Eval& e) const {
 void BeamSensor::evaluate(const SensorContext& c, std::vector<double>& out) const {
   const Eval e = c.state.eval();
   if (where_ == Where::Domain) {
-    out.push_back(static_cast<const SlidingBeam2D&>(beam_).domainLength(static_cast<int>(value_), e));
+    // An empty domain (§T-14.4) has length 0 and no elements: both are numbers.
+    const auto& sb = static_cast<const SlidingBeam2D&>(beam_);
+    const int d = static_cast<int>(value_);
+    for (const std::string& f : fields_)
+      out.push_back(f == "length" ? sb.domainLength(d, e) : sb.domain(d).numElements);
     return;
   }
   const double xi = locate(e);

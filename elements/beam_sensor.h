@@ -10,7 +10,7 @@ namespace slidebeam {
 class BeamSensor final : public Sensor {
  public:
   enum class Where { Xi, Boundary, Axial, Material, Domain };
-  /// `fields` ⊂ {u1, u2, theta, X, x, y} (Domain: {length}); `where` and `value` say
+  /// `fields` ⊂ {u1, u2, theta, X, x, y} (Domain: {length, elements}); `where` and `value` say
   /// where: ξ [m], boundary number, axial position [m] in the beam frame, material X [m]
   /// or domain number. Unavailable values (a material point outside the modelled part)
   /// are NaN, written as empty cells.

@@ -61,7 +61,10 @@ void beamSensorTag(const Tag& t, SceneBuilder& b) {
   }
   if (kinds != 1) t.fail("", "a beam sensor needs exactly one of xi, at, boundary, axial, material, domain");
   if (where != W::Domain) t.str("fields");  // required: which of u1 u2 theta X x y
-  const std::vector<std::string> fields = t.fields("fields", BeamSensor::validFields(where));
+  // A domain sensor reports its length unless told otherwise (as before `elements` existed).
+  const std::vector<std::string> fields = where == W::Domain && !t.has("fields")
+                                              ? std::vector<std::string>{"length"}
+                                              : t.fields("fields", BeamSensor::validFields(where));
   auto sensor = std::make_unique<BeamSensor>(t.id(), beam, where, value, fields);
   if (t.has("frame")) sensor->setFrame(&b.ref<RigidBody2D>(t, "frame", "rigidBody"));
   b.model().addSensor(std::move(sensor));

@@ -127,11 +127,27 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   // re-laid out, the state carried over, and a fresh integrator restarts from it with
   // consistent accelerations and multipliers (§T-8.3), as at the start of a run.
   bool due = pause(s);
+  auto energy = [&] {
+    const ElementEnergy e = sys.energy(s.eval());
+    return e.kinetic + e.strain;
+  };
   for (bool first = true;; first = false) {
-    if (due) topologyEvent(sys, s, out, rc.counters);
+    const double before = due ? energy() : 0.0;
+    if (due) topologyEvent(sys, s, rc.counters);
     TimeIntegrator ti(sys, opt_);
     CounterRecord<TimeIntegrator> record(ti, rc.counters);
     ti.initialize(s);
+    // The event's energy change includes the rates the restart makes consistent, and the
+    // energy account restarts from that state (its work increments use the residual,
+    // which holds the multipliers and accelerations).
+    if (due) {
+      const double dE = energy() - before;
+      rc.counters.transferEnergy += dE;
+      char line[96];
+      std::snprintf(line, sizeof line, "t = %.9g s: energy change of the event %.9g J", s.t, dE);
+      if (rc.counters.topologyLog.size() < 1000) rc.counters.topologyLog.push_back(line);
+      out.topologyEvent(s, dE);
+    }
     if (first) out.dynamicStart(s, tEnd_);
     paused = false;
     if (!ti.run(s, tEnd_, [&](const State& x) { accepted(x, record); }, rc.stop, pause)) return false;
@@ -140,18 +156,13 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   }
 }
 
-void DynamicAnalysis::topologyEvent(System& sys, State& s, Output& out, RunCounters& c) {
-  const ElementEnergy before = sys.energy(s.eval());
+void DynamicAnalysis::topologyEvent(System& sys, State& s, RunCounters& c) {
   const std::vector<std::string> log = sys.adaptTopology(s);
-  const ElementEnergy after = sys.energy(s.eval());
-  const double dE = after.kinetic + after.strain - before.kinetic - before.strain;
   ++c.topologyEvents;
-  c.transferEnergy += dE;
   char t[64];
   std::snprintf(t, sizeof t, "t = %.9g s: ", s.t);
   for (const std::string& line : log)
     if (c.topologyLog.size() < 1000) c.topologyLog.push_back(t + line);
-  out.topologyEvent(s, dE);
 }
 
 }  // namespace slidebeam

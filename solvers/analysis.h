@@ -84,8 +84,8 @@ class DynamicAnalysis final : public Analysis {
   const IntegratorOptions& options() const { return opt_; }
 
  private:
-  // Performs a topology event at s and books its energy change.
-  static void topologyEvent(System& sys, State& s, Output& out, RunCounters& c);
+  // Performs a topology event at s and logs it.
+  static void topologyEvent(System& sys, State& s, RunCounters& c);
   IntegratorOptions opt_;
   double tEnd_;
 };

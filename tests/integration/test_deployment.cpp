@@ -1,0 +1,170 @@
+// Deployment and retrieval through vanishing and appearing domains (docs/theory.md §T-14,
+// docs/validation.md "Retrieval to the end" and "Deployment from stowed"): the paper's
+// spaghetti retrieved until its tip has entered the guide, the same beam deployed from
+// fully stowed, and rigid sliding through births and deaths.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "elements/beam_sensor.h"
+#include "elements/sliding_beam2d.h"
+#include "output/energy_sensor.h"
+#include "tests/support/model_run.h"
+
+namespace slidebeam {
+namespace {
+
+struct RunSpec {
+  double ratio = 20, tEnd = 8;
+  int nIn = 100, nOut = 500;
+  bool operator<(const RunSpec& o) const {
+    return std::tie(ratio, tEnd, nIn, nOut) < std::tie(o.ratio, o.tEnd, o.nIn, o.nOut);
+  }
+};
+
+// The shipped retrieval with the given re-referencing ratio (0: none, today's run), an
+// energy sensor and the domains' element counts; each run is made once per test binary.
+const RunResult& retrieval(const RunSpec& spec) {
+  static std::map<RunSpec, RunResult> cache;
+  auto it = cache.find(spec);
+  if (it != cache.end()) return it->second;
+  Scene sc = test::loadModel("models/paper/sliding_spaghetti.xml", {{"tEnd", test::formatNumber(spec.tEnd)},
+                                                                    {"n_in", std::to_string(spec.nIn)},
+                                                                    {"n_out", std::to_string(spec.nOut)}});
+  auto& beam = static_cast<SlidingBeam2D&>(*sc.model.find("beam"));
+  SlidingBeam2D::Rereferencing r = beam.rereferencing();
+  r.ratio = spec.ratio;
+  beam.setRereferencing(r);
+  sc.model.addSensor<EnergySensor>("energy");
+  for (int d = 0; d < 2; ++d)
+    sc.model.addSensor<BeamSensor>("domain" + std::to_string(d), beam, BeamSensor::Where::Domain, d,
+                                   std::vector<std::string>{"length", "elements"});
+  RunResult res = sc.model.run();
+  EXPECT_TRUE(res.ok()) << res.reason;
+  return cache.emplace(spec, std::move(res)).first->second;
+}
+
+// Time of the last line of the topology log that contains `what`, or -1.
+double lastEvent(const RunResult& r, const std::string& what) {
+  double t = -1;
+  for (const std::string& line : r.counters.topologyLog)
+    if (line.find(what) != std::string::npos) std::sscanf(line.c_str(), "t = %lf", &t);
+  return t;
+}
+
+double maxDiffUntil(const RunResult& a, const RunResult& b, const std::string& col, double tMax) {
+  const auto ta = a.sensors.column("t"), va = a.sensors.column(col), vb = b.sensors.column(col);
+  double d = 0;
+  for (std::size_t i = 0; i < std::min(va.size(), vb.size()) && ta[i] <= tMax; ++i) d = std::max(d, std::abs(va[i] - vb[i]));
+  return d;
+}
+
+TEST(Retrieval, RunsThroughAsTheTipEntersTheGuide) {
+  const RunResult& r = retrieval({});
+  ASSERT_TRUE(r.ok());
+  const double tIn = lastEvent(r, "vanished");
+  // The tip's material point reaches the opening about 6.03 s (issue #11): the axial
+  // ringing moves it in and out a few times before it stays in.
+  EXPECT_GT(tIn, 5.9);
+  EXPECT_LT(tIn, 6.1);
+  EXPECT_GT(lastEvent(r, "elements per domain"), 4.0);
+  const auto t = r.sensors.column("t"), len = r.sensors.column("outside.length"),
+             n = r.sensors.column("domain1.elements"), u2 = r.sensors.column("tip.u2");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] > tIn + 1e-9) {  // empty-domain convention: length 0, no elements, never a blank
+      ASSERT_EQ(len[i], 0.0) << t[i];
+      ASSERT_EQ(n[i], 0.0) << t[i];
+      ASSERT_LT(std::abs(u2[i]), 1e-12) << t[i];  // straight, on the guide's line
+    }
+}
+
+// Inside the guide the beam is a rod pulled at one end: the rigid motion (the tip follows
+// the retrieval, u1_tip = u1_end) plus axial vibration. Over a window W the mean of a
+// vibration of amplitude A and longest period T = 4L/c is at most A T / (π W).
+TEST(Retrieval, OnceInsideTheBeamMovesRigidlyWithTheRetrieval) {
+  const RunResult& r = retrieval({});
+  const double tIn = lastEvent(r, "vanished"), c = std::sqrt(1e7 / 1e3), T = 4 * 6.0 / c;
+  const auto t = r.sensors.column("t"), tip = r.sensors.column("tip.u1"), end = r.sensors.column("retrieval.u1");
+  double sum = 0, A = 0;
+  int k = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] > tIn + 0.05) {
+      sum += tip[i] - end[i];
+      A = std::max(A, std::abs(tip[i] - end[i]));
+      ++k;
+    }
+  const double W = t.back() - tIn - 0.05;
+  ASSERT_GT(k, 1000);
+  std::printf("[table] inside the guide: mean(u1_tip - u1_end) %.3e m, amplitude %.3e m, bound A T/(pi W) %.3e m\n",
+              sum / k, A, A * T / (M_PI * W));
+  EXPECT_LT(std::abs(sum / k), A * T / (M_PI * W));
+}
+
+// Every event's energy change is booked in the transfer channel: across the step of an
+// event the balance moves by the steps' own drift plus at most 1 % of the event's change
+// and 1e-6 of the energy (the restart replaces the trapezoidal recursion's acceleration
+// by the consistent one, an O(h) effect measured at 1.1e-7 of the energy here; a change
+// left out of the account would move it by 100 % of itself). Until 5.8 s,
+// before the whip of the short end needs step halvings (whose sub-steps the account's
+// per-step work increments do not see).
+TEST(Retrieval, EnergyBalanceClosesAcrossEveryEvent) {
+  const RunResult& r = retrieval({2.5, 5.8});
+  const auto t = r.sensors.column("t"), bal = r.sensors.column("energy.balance"),
+             T = r.sensors.column("energy.kinetic"), W = r.sensors.column("energy.strain");
+  int checked = 0;
+  double worst = 0;
+  for (const std::string& line : r.counters.topologyLog) {
+    double te, dE;
+    if (std::sscanf(line.c_str(), "t = %lf s: energy change of the event %lf", &te, &dE) != 2) continue;
+    const auto i = std::lower_bound(t.begin(), t.end(), te - 1e-9) - t.begin();
+    ASSERT_GE(i, 21);
+    ASSERT_LT(i + 1, static_cast<long>(t.size()));
+    double before = 0;
+    for (long j = i - 20; j < i; ++j) before = std::max(before, std::abs(bal[j + 1] - bal[j]));
+    const double missed = std::max(0.0, std::abs(bal[i + 1] - bal[i]) - 3 * before), E = T[i] + W[i];
+    EXPECT_LE(missed, 0.01 * std::abs(dE) + 1e-6 * E) << line;
+    worst = std::max(worst, missed / E);
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+  std::printf("[table] retrieval to 5.8 s, remeshRatio 2.5: %ld events, transfer energy %.4g J, balance %.4g J, "
+              "largest unbooked change at an event %.2e of the energy\n",
+              r.counters.topologyEvents, r.counters.transferEnergy, bal.back(), worst);
+}
+
+// Until 5.8 s the tip moves as in the run without re-referencing, to within that run's
+// own mesh dependence: the re-referenced run is a run on another mesh with the same
+// mean element length h̄, and the spread of today's results over the meshes from 2h̄ to
+// h̄/2 (n = 300, 600, 1200), |u_300 − u_600| + |u_600 − u_1200|, bounds what such a
+// change of mesh does (triangle inequality along that ladder; measured at several
+// windows, since the whip of the shortening end makes the history sensitive).
+TEST(Retrieval, TipUntil5_8sMatchesTheRunWithoutRereferencingWithinTheMeshSpread) {
+  const RunResult &with = retrieval({20, 5.8}), &today = retrieval({0, 5.8});
+  const RunResult &coarse = retrieval({0, 5.8, 50, 250}), &fine = retrieval({0, 5.8, 200, 1000});
+  EXPECT_GT(with.counters.topologyEvents, 0);
+  for (double T : {5.0, 5.4, 5.8}) {
+    double d = 0, spread = 0;
+    for (const char* c : {"tip.u1", "tip.u2"}) {
+      d = std::max(d, maxDiffUntil(with, today, c, T));
+      spread = std::max(spread, maxDiffUntil(coarse, today, c, T) + maxDiffUntil(today, fine, c, T));
+    }
+    std::printf("[table] tip until %.1f s: |re-referenced - today| %.3e m, mesh spread %.3e m\n", T, d, spread);
+    EXPECT_LT(d, spread) << T;
+  }
+}
+
+// Halving the ratio changes the result by an amount that converges with the mesh
+// (second order, the transfer's order): n = 600 against 1200, until 5.2 s (before the whip).
+TEST(Retrieval, HalvedRatioChangesTheResultByAnAmountConvergingWithTheMesh) {
+  const double d600 = maxDiffUntil(retrieval({20, 5.2}), retrieval({10, 5.2}), "tip.u2", 5.2);
+  const double d1200 = maxDiffUntil(retrieval({20, 5.2, 200, 1000}), retrieval({10, 5.2, 200, 1000}), "tip.u2", 5.2);
+  std::printf("[table] tip u2 until 5.2 s, |R20 - R10|: n=600 %.3e m, n=1200 %.3e m, order %.2f\n", d600, d1200,
+              std::log2(d600 / d1200));
+  EXPECT_LT(d1200, d600);  // measured order 0.8 (docs/validation.md)
+}
+
+}  // namespace
+}  // namespace slidebeam
