@@ -14,6 +14,9 @@
   <parameter name="dt" value="5e-4"/>
   <parameter name="tEnd" value="8"/>
   <parameter name="remesh" value="20"/>
+  <!-- clamp = 1 holds the section at the opening (fixRotation): a tight sleeve; 0 is the
+       paper's guide, which lets the opening section rotate (docs/guide-opening.md). -->
+  <parameter name="clamp" value="0"/>
   <slidingBeam name="beam" E="1e7" nu="0" shearFactor="5/6" rho="1e3" b="1" h="0.2" origin="-5 0"
                remeshRatio="remesh">
     <domain name="inside" length="1" elements="n"/>
@@ -24,7 +27,7 @@
              value="t &lt; Ta ? v*(t/2 - Ta/(2*pi)*sin(pi*t/Ta)) : (t &lt; T1 - Ta ? v*(t - Ta/2) : (t &lt; T1 ? s_out - v*((T1 - t)/2 - Ta/(2*pi)*sin(pi*(T1 - t)/Ta)) : s_out))"
              velocity="t &lt; Ta ? v*0.5*(1 - cos(pi*t/Ta)) : (t &lt; T1 - Ta ? v : (t &lt; T1 ? v*0.5*(1 - cos(pi*(T1 - t)/Ta)) : 0))"
              acceleration="t &lt; Ta ? v*0.5*pi/Ta*sin(pi*t/Ta) : (t &lt; T1 - Ta ? 0 : (t &lt; T1 ? -v*0.5*pi/Ta*sin(pi*(T1 - t)/Ta) : 0))"/>
-  <prismaticGuide name="guide" beam="beam" domain="inside" opening="1 0" direction="1 0"/>
+  <prismaticGuide name="guide" beam="beam" domain="inside" opening="1 0" direction="1 0" fixRotation="clamp"/>
   <distributedLoad name="weight" beam="beam" f2="-200"/>
   <sensor name="tip" beam="beam" xi="6" fields="x y u2"/>
   <sensor name="outside" beam="beam" domain="outside" fields="length"/>

@@ -9,7 +9,13 @@
 #include <cstdio>
 #include <map>
 
+#include "constraints/prescribed_coordinates.h"
+#include "core/time_function.h"
+#include "elements/beam_ge2d.h"
 #include "elements/beam_sensor.h"
+#include "elements/loads/distributed_load.h"
+#include "constraints/prismatic_guide.h"
+#include "core/expression.h"
 #include "elements/sliding_beam2d.h"
 #include "output/energy_sensor.h"
 #include "tests/support/model_run.h"
@@ -164,6 +170,124 @@ TEST(Retrieval, HalvedRatioChangesTheResultByAnAmountConvergingWithTheMesh) {
   std::printf("[table] tip u2 until 5.2 s, |R20 - R10|: n=600 %.3e m, n=1200 %.3e m, order %.2f\n", d600, d1200,
               std::log2(d600 / d1200));
   EXPECT_LT(d1200, d600);  // measured order 0.8 (docs/validation.md)
+}
+
+}  // namespace
+}  // namespace slidebeam
+namespace slidebeam {
+namespace {
+
+// Tip deflection [m] of a clamped BeamGE2D cantilever of length a under the spaghetti's
+// weight (-200 N/m), static, 200 elements: the independent second formulation.
+double cantileverTip(double a) {
+  Model m;
+  const BeamSection sec = BeamSection::fromMaterial(1e7, 0.0, 5.0 / 6.0, 1e3, 1.0, 0.2);
+  auto& beam = m.add<BeamGE2D>("c", sec, BeamGE2D::mesh({0, 0}, {a, 0}, 200, 0));
+  std::vector<PrescribedCoordinates::Item> clamp;
+  for (int c = 0; c < 3; ++c) clamp.push_back({beam.coord(0, c), std::make_shared<ConstantFunction>(0.0), "u"});
+  m.add<PrescribedCoordinates>("clamp", clamp);
+  m.add<DistributedLoad>("w", beam, 0, beam.numElements() - 1, std::array<double, 3>{0, -200, 0}, nullptr);
+  m.addSensor<BeamSensor>("tip", beam, BeamSensor::Where::Xi, a, std::vector<std::string>{"u2"});
+  StaticOptions o;
+  o.loadSteps = 4;
+  m.addStatic(o);
+  const RunResult r = m.run();
+  EXPECT_TRUE(r.ok()) << r.reason;
+  return r.sensors.column("tip.u2").back();
+}
+
+// Tip deflection of the slowly deployed beam when its overhang is a (linear in time
+// between the rows that bracket it).
+double deployedTip(const RunResult& r, double a) {
+  const auto len = r.sensors.column("outside.length"), u2 = r.sensors.column("tip.u2");
+  for (std::size_t i = 1; i < len.size(); ++i)
+    if (len[i - 1] < a && len[i] >= a) {
+      const double w = (a - len[i - 1]) / (len[i] - len[i - 1]);
+      return (1 - w) * u2[i - 1] + w * u2[i];
+    }
+  ADD_FAILURE() << "overhang " << a << " not reached";
+  return 0;
+}
+
+RunResult deploy(double v) {
+  Scene sc = test::loadModel("models/demos/spaghetti_deploy.xml",
+                             {{"v", test::formatNumber(v)}, {"n", "120"}, {"s_out", "1.5"}, {"Ta", "2"}, {"dt", "0.01"},
+                              {"tEnd", "1.5/v + 2"}, {"remesh", "2"}, {"clamp", "1"}});
+  RunResult r = sc.model.run();
+  EXPECT_TRUE(r.ok()) << r.reason;
+  return r;
+}
+
+// Deployed at 0.05 m/s from stowed through a guide that holds the opening section
+// (fixRotation, so that the overhang is a clamped cantilever; the paper's guide lets it
+// rotate, which adds θ_open·a, θ_open ≈ M/√(EI·GA)), the beam passes through the static
+// cantilever shapes of its overhang. The difference from the clamped BeamGE2D statics is
+// the deploying beam's dynamic response and the outside mesh's discretization.
+TEST(Deployment, QuasiStaticDeploymentMatchesClampedCantileverStatics) {
+  const RunResult slow = deploy(0.05), faster = deploy(0.1);
+  EXPECT_GE(slow.counters.topologyEvents, 3);
+  for (double a : {0.5, 1.0, 1.4}) {
+    const double ref = cantileverTip(a), d05 = std::abs(deployedTip(slow, a) - ref),
+                 d10 = std::abs(deployedTip(faster, a) - ref);
+    std::printf("[table] overhang %.1f m: static tip %.5e m, deployed at 0.05 m/s differs by %.2e (0.1 m/s: %.2e)\n",
+                a, ref, d05 / std::abs(ref), d10 / std::abs(ref));
+    EXPECT_LT(d05, 0.02 * std::abs(ref)) << a;
+    EXPECT_LT(d05, d10) << a;  // it is the dynamic response: it falls with the speed
+  }
+}
+
+// A straight beam sliding freely through the guide at speed v, nothing doing work: births,
+// deaths and re-referencings move no energy (the fields are linear, the transfer exact)
+// and the motion stays the rigid translation, x_tip = x_tip(0) + v t.
+RunResult slide(double v, bool stowed) {
+  Model m;
+  const BeamSection sec = BeamSection::fromMaterial(1e7, 0.0, 5.0 / 6.0, 1e3, 1.0, 0.2);
+  const int nIn = stowed ? 60 : 10, nOut = stowed ? 0 : 50;
+  auto& b = m.add<SlidingBeam2D>(
+      "b", sec, std::vector<SlidingBeam2D::DomainSpec>{{"inside", 1.0, nIn, {}}, {"outside", 5.0, nOut, {}}},
+      std::nullopt, stowed ? -5.0 : 0.0, 0.0, 0.0);
+  b.addInitialField(-1, 0, nullptr, std::make_shared<Expression>(test::formatNumber(v), ParameterSet{}, std::vector<std::string>{"xi"}));
+  SlidingBeam2D::Rereferencing r;
+  r.ratio = 2;
+  b.setRereferencing(r);
+  m.add<PrismaticGuide>("g", b, 0, FrameSpec::ground(1, 0, 0), PrismaticGuide::Options{});
+  m.addSensor<BeamSensor>("tip", b, BeamSensor::Where::Xi, 6.0, std::vector<std::string>{"x", "y"});
+  m.addSensor<EnergySensor>("energy");
+  IntegratorOptions o;
+  o.dt = 1e-3;
+  o.newton.rtol = o.newton.atol = 1e-14;  // the rigid motion is exact up to Newton's tolerance
+  m.addDynamic(o, 0.9);
+  RunResult res = m.run();
+  EXPECT_TRUE(res.ok()) << res.reason;
+  return res;
+}
+
+void expectRigidSlide(const RunResult& r, double x0, double v) {
+  const auto t = r.sensors.column("t"), x = r.sensors.column("tip.x"), y = r.sensors.column("tip.y"),
+             T = r.sensors.column("energy.kinetic"), W = r.sensors.column("energy.strain"),
+             bal = r.sensors.column("energy.balance"), tr = r.sensors.column("energy.transfer");
+  const double T0 = 0.5 * 200 * 6 * v * v;  // ρA L v²/2
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    ASSERT_NEAR(x[i], x0 + v * t[i], 1e-10) << t[i];
+    ASSERT_NEAR(y[i], 0.0, 1e-12) << t[i];
+    ASSERT_NEAR(T[i], T0, 1e-9 * T0) << t[i];
+    ASSERT_NEAR(W[i], 0.0, 1e-9 * T0) << t[i];
+    ASSERT_NEAR(tr[i], 0.0, 1e-9 * T0) << t[i];
+    ASSERT_NEAR(bal[i], 0.0, 1e-9 * T0) << t[i];
+  }
+}
+
+TEST(BirthAndDeath, ABeamSlidingOutOfTheGuideIsBornWithoutChange) {
+  const RunResult r = slide(5.0, true);
+  EXPECT_NE(lastEvent(r, "born"), -1.0);
+  EXPECT_GE(r.counters.topologyEvents, 3);
+  expectRigidSlide(r, 1.0, 5.0);
+}
+
+TEST(BirthAndDeath, ABeamSlidingIntoTheGuideDiesWithoutChange) {
+  const RunResult r = slide(-6.0, false);
+  EXPECT_NE(lastEvent(r, "vanished"), -1.0);
+  expectRigidSlide(r, 6.0, -6.0);
 }
 
 }  // namespace
