@@ -292,3 +292,81 @@ TEST(BirthAndDeath, ABeamSlidingIntoTheGuideDiesWithoutChange) {
 
 }  // namespace
 }  // namespace slidebeam
+namespace slidebeam {
+namespace {
+
+// The rotating deployment from stowed: the outside domain is born on the turning hub
+// (guide and drive on a rigid body) and its material length is the pushed length s(t)
+// (the boom is axially stiff: to its axial strain), 0 before the birth, never blank.
+TEST(Deployment, RotatingBoomIsBornOnTheHubFromStowed) {
+  Scene sc = test::loadModel("models/demos/rotating_deployment.xml", {{"stowed", "1"}});
+  RunResult r = sc.model.run();
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NE(lastEvent(r, "born"), -1.0);
+  EXPECT_GE(r.counters.topologyEvents, 2);
+  const auto t = r.sensors.column("t"), len = r.sensors.column("outside.length");
+  const double vd = 0.4, Td = 1.0, tBirth = lastEvent(r, "born");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = t[i] < Td ? vd * (t[i] / 2 - Td / (2 * M_PI) * std::sin(M_PI * t[i] / Td)) : vd * (t[i] - Td / 2);
+    ASSERT_TRUE(std::isfinite(len[i]));
+    if (t[i] < tBirth + 1e-9)  // the row at an event's time shows the state before it
+      ASSERT_EQ(len[i], 0.0) << t[i];
+    else
+      ASSERT_NEAR(len[i], s, 1e-5) << t[i];
+  }
+  EXPECT_LT(std::abs(r.counters.transferEnergy), 1e-3);
+}
+
+// Element material lengths stay within each beam's ratio in every shipped model with a
+// sliding beam: a row may exceed it only at the step that triggers an event (the next
+// row is back within), or where the shortest domain is down to one element.
+TEST(ShippedModels, ElementMaterialLengthsStayWithinTheRemeshRatio) {
+  for (const char* file :
+       {"models/paper/sliding_spaghetti.xml", "models/paper/sliding_spaghetti_static.xml",
+        "models/paper/sliding_spaghetti_modes.xml", "models/paper/sliding_spaghetti_static_path.xml",
+        "models/paper/axial_rod_sbf.xml", "models/paper/axially_moving_beam.xml", "models/demos/spaghetti_deploy.xml",
+        "models/demos/rotating_deployment.xml", "models/demos/vehicle_bridge.xml",
+        "models/benchmarks/moving_load_bridge.xml", "models/benchmarks/travelling_string.xml",
+        "models/benchmarks/travelling_beam_modes.xml"}) {
+    Scene sc = test::loadModel(file);
+    std::vector<std::pair<const SlidingBeam2D*, std::string>> beams;
+    for (const auto& c : sc.model.system().components())
+      if (const auto* b = dynamic_cast<const SlidingBeam2D*>(c.get())) {
+        beams.push_back({b, "ratio_" + b->name()});
+        for (int d = 0; d < b->numDomains(); ++d)
+          sc.model.addSensor<BeamSensor>(beams.back().second + "_" + std::to_string(d), *b, BeamSensor::Where::Domain,
+                                         d, std::vector<std::string>{"length", "elements"});
+      }
+    const RunResult r = sc.model.run();
+    ASSERT_TRUE(r.ok()) << file << ": " << r.reason;
+    for (const auto& [b, prefix] : beams) {
+      const double R = b->rereferencing().ratio;
+      if (R <= 0) continue;
+      std::vector<double> ratio(r.sensors.column("t").size(), 1.0);
+      std::vector<bool> single(ratio.size(), false);
+      for (std::size_t i = 0; i < ratio.size(); ++i) {
+        double lo = 1e300, hi = 0;
+        for (int d = 0; d < b->numDomains(); ++d) {
+          const std::string c = prefix + "_" + std::to_string(d);
+          const double n = r.sensors.column(c + ".elements")[i], l = r.sensors.column(c + ".length")[i];
+          if (n == 0) continue;
+          lo = std::min(lo, l / n);
+          hi = std::max(hi, l / n);
+          single[i] = single[i] || n == 1;
+        }
+        ratio[i] = hi / lo;
+      }
+      double worst = 0;
+      for (std::size_t i = 0; i < ratio.size(); ++i) {
+        if (ratio[i] <= R * (1 + 1e-9) || single[i]) continue;
+        ASSERT_TRUE(i + 1 < ratio.size() && (ratio[i + 1] <= R || single[i + 1])) << file << " row " << i;
+        worst = std::max(worst, ratio[i]);
+      }
+      std::printf("[table] %s: beam '%s' ratio %.3g, largest ratio before an event %.3g\n", file, b->name().c_str(), R,
+                  worst);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slidebeam
