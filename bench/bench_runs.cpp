@@ -14,6 +14,7 @@
 #include "solvers/analysis.h"
 
 #include "bench/bench_support.h"
+#include "elements/sliding_beam2d.h"
 
 namespace slidebeam::bench {
 namespace {
@@ -111,6 +112,53 @@ BENCHMARK(BM_SpaghettiTimePerStep)
     ->Arg(12000)
     ->Arg(30000)
     ->Arg(102000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// Cost of one topology event (docs/theory.md §T-14) on the static spaghetti of n
+// elements: the re-referencing itself (transfer, renumbering, binding, the new pattern)
+// and the integrator's restart (consistent accelerations: one saddle-point
+// factorization), each timed; compare with `step_ms`, the cost of one step.
+void BM_RereferencingEvent(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  for (auto _ : st) {
+    Scene sc = load("models/paper/sliding_spaghetti.xml",
+                    {{"n_in", std::to_string(n / 2)}, {"n_out", std::to_string(n - n / 2)}});
+    System& sys = sc.model.system();
+    State s = sys.makeState(sc.model.startTime());
+    StaticSolver(sys, StaticOptions{10}).solve(s);
+    auto& beam = static_cast<SlidingBeam2D&>(*sys.find("beam"));
+    SlidingBeam2D::Rereferencing r = beam.rereferencing();
+    r.ratio = 1.01;  // n/2 + n/2 elements over 1 + 5 m (ratio 5): due now, to n/6 + 5n/6
+    beam.setRereferencing(r);
+    const auto& dyn = dynamic_cast<const DynamicAnalysis&>(*sc.model.analyses().at(1));
+    TimeIntegrator warm(sys, dyn.options());
+    warm.initialize(s);
+    const auto t0 = std::chrono::steady_clock::now();
+    warm.run(s, s.t + 10 * dyn.options().dt, nullptr);
+    const double step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 10;
+    if (!sys.topologyDue(s.eval())) st.SkipWithError("no event due");
+    const auto t1 = std::chrono::steady_clock::now();
+    sys.adaptTopology(s);
+    const auto t2 = std::chrono::steady_clock::now();
+    TimeIntegrator ti(sys, dyn.options());
+    ti.initialize(s);
+    const auto t3 = std::chrono::steady_clock::now();
+    const double adapt = std::chrono::duration<double>(t2 - t1).count();
+    const double restart = std::chrono::duration<double>(t3 - t2).count();
+    st.SetIterationTime(adapt + restart);
+    st.counters["adapt_ms"] = 1e3 * adapt;
+    st.counters["restart_ms"] = 1e3 * restart;
+    st.counters["step_ms"] = 1e3 * step;
+    st.counters["event_in_steps"] = (adapt + restart) / step;
+  }
+  st.counters["elements"] = n;
+}
+BENCHMARK(BM_RereferencingEvent)
+    ->Arg(600)
+    ->Arg(6000)
+    ->Arg(60000)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

@@ -29,9 +29,9 @@ class SlidingBeam2D final : public Beam2D {
     /// Elements are redistributed between the domains when the longest element material
     /// length exceeds `ratio` times the shortest (and the redistribution changes a count).
     double ratio = 20;
-    bool ratioGiven = false;           ///< set explicitly (then a pinned mesh is an error)
-    std::optional<double> minLength;   ///< a mortal domain dies below it; default h̄
-    std::optional<double> birthLength; ///< an empty domain is born at it; default 2 h̄
+    bool ratioGiven = false;            ///< set explicitly (then a pinned mesh is an error)
+    std::optional<double> minLength;    ///< a mortal domain dies below it; default h̄
+    std::optional<double> birthLength;  ///< an empty domain is born at it; default 2 h̄
   };
   struct Domain {
     std::string name;

@@ -56,7 +56,8 @@ void SlidingBeam2D::layOut(const std::vector<double>& b, const std::vector<int>&
   }
 }
 
-std::vector<int> SlidingBeam2D::balancedCounts(const std::vector<double>& lengths, const std::vector<bool>& live) const {
+std::vector<int> SlidingBeam2D::balancedCounts(const std::vector<double>& lengths,
+                                               const std::vector<bool>& live) const {
   const int n = numDomains(), N = numElements();
   double L = 0;
   for (int i = 0; i < n; ++i) L += live[i] ? lengths[i] : 0.0;
@@ -93,8 +94,9 @@ void SlidingBeam2D::setRereferencing(const Rereferencing& r) {
   const double death = r.minLength.value_or(hbar), birth = r.birthLength.value_or(2 * hbar);
   if (!(death > 0) || !std::isfinite(death)) throw InputError(who + ": minDomainLength must be positive");
   if (!(birth > death) || !std::isfinite(birth))
-    throw InputError(who + ": birthLength must exceed minDomainLength (a domain born shorter than the length at "
-                           "which it dies would vanish again at once)");
+    throw InputError(who +
+                     ": birthLength must exceed minDomainLength (a domain born shorter than the length at "
+                     "which it dies would vanish again at once)");
   reref_ = r;
   deathLength_ = death;
   birthLength_ = birth;

@@ -68,8 +68,7 @@ void conserveStrains(const StretchedNodes& from, StretchedNodes& to, int first, 
     const auto f = build(c, ec, false);
     const double d = 1e-7;
     const auto fc = build(c + d, ec, false), fe = build(c, ec + d, false);
-    const double a00 = (fc[0] - f[0]) / d, a10 = (fc[1] - f[1]) / d, a01 = (fe[0] - f[0]) / d,
-                 a11 = (fe[1] - f[1]) / d;
+    const double a00 = (fc[0] - f[0]) / d, a10 = (fc[1] - f[1]) / d, a01 = (fe[0] - f[0]) / d, a11 = (fe[1] - f[1]) / d;
     const double det = a00 * a11 - a01 * a10;
     if (det == 0) break;
     c -= (a11 * f[0] - a01 * f[1]) / det;
@@ -79,7 +78,8 @@ void conserveStrains(const StretchedNodes& from, StretchedNodes& to, int first, 
   for (int j = first + 1; j < last; ++j) to.u[j][2] += c * bump(j);
 }
 
-void transferStretched(const StretchedNodes& from, StretchedNodes& to, const std::vector<std::array<int, 2>>& segments) {
+void transferStretched(const StretchedNodes& from, StretchedNodes& to,
+                       const std::vector<std::array<int, 2>>& segments) {
   const int m = static_cast<int>(from.X.size());
   require(m >= 2 && from.Xdot.size() == from.X.size() && from.u.size() == from.X.size() &&
               from.udot.size() == from.X.size() && to.Xdot.size() == to.X.size(),

@@ -150,7 +150,9 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     }
     if (first) out.dynamicStart(s, tEnd_);
     paused = false;
-    if (!ti.run(s, tEnd_, [&](const State& x) { accepted(x, record); }, rc.stop, pause)) return false;
+    if (!ti.run(
+            s, tEnd_, [&](const State& x) { accepted(x, record); }, rc.stop, pause))
+      return false;
     if (!paused) return true;  // tEnd reached
     due = true;
   }

@@ -18,9 +18,9 @@ namespace slidebeam {
 /// way whether an analysis completes or fails.
 struct RunCounters {
   long steps = 0, newtonIterations = 0, jacobianUpdates = 0, loadSteps = 0, halvings = 0;
-  long topologyEvents = 0;     ///< re-referencings, domain deaths and births (docs/theory.md §T-14)
-  double transferEnergy = 0;   ///< [J] their total change of kinetic + strain energy
-  std::vector<std::string> topologyLog;  ///< one line per change, "t = ...: ..." (at most 1000)
+  long topologyEvents = 0;                ///< re-referencings, domain deaths and births (docs/theory.md §T-14)
+  double transferEnergy = 0;              ///< [J] their total change of kinetic + strain energy
+  std::vector<std::string> topologyLog;   ///< one line per change, "t = ...: ..." (at most 1000)
   double solverSeconds = 0;               ///< [s] wall time in the solvers, output excluded
   std::vector<PathEvent> criticalPoints;  ///< limit and bifurcation points met by path following
   std::string pathStop;                   ///< what ended a path-following analysis

@@ -130,6 +130,28 @@ void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, Newton
   throw ConvergenceError(buf, fail);
 }
 
+// The increment norm weighs with the iterate's own magnitude (T-35), so an iterate that
+// has run away (|x| ~ 1e26 after a divergent stretch) would meet a tolerance of its own
+// size. Measured in the start point's weights, a converged step moves far less than
+// 1e12 tolerances; an iterate beyond that is divergence, never a solution.
+void NewtonSolver::checkScale(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, int nq, NewtonRecord& fail) const {
+  double worst = 0;
+  for (int i = 0; i < nq; ++i) {
+    const double v = std::abs(x[i] - x0[i]) / toleratedError(opt_, x0[i]);
+    if (v > worst) {
+      worst = v;
+      fail.worstIndex = i;
+    }
+  }
+  if (!(worst <= 1e12)) {
+    fail.increment = worst;
+    fail.residual = r_.cwiseAbs().maxCoeff();
+    throw ConvergenceError(
+        "Newton ran away: the iterate is " + std::to_string(worst) + " tolerances from the step's start (divergence)",
+        fail);
+  }
+}
+
 void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
   NewtonRecord fail;
@@ -163,6 +185,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // x is accepted as it is, without solving for that increment.
       const double rho = opt_.residualTest ? scaledResidual(r_, x, it == 1 || opt_.rtol * lastIncrement > 0.1) : 0.0;
       if (opt_.residualTest && it > 1 && (rho == 0.0 || (gammaStep > 0 && gammaStep * rho <= opt_.residualSafety))) {
+        checkScale(x, x0, nq, fail);
         eta_ = eta;
         gamma_ = gammaStep;
         return;
@@ -229,6 +252,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // increment itself is far below it (round-off level).
       if (eta * n <= 1.0 || n <= 1e-3) {
         applyResolved(p, x, fail);
+        checkScale(x, x0, nq, fail);
         eta_ = eta;
         gamma_ = gammaStep;
         return;

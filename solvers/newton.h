@@ -103,6 +103,7 @@ class NewtonSolver {
   LinearSolver& linear() { return *linear_; }
 
  private:
+  void checkScale(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, int nq, NewtonRecord& fail) const;
   double norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const;
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Keeps |J| over the coordinate columns of the iteration matrix for (T-57).

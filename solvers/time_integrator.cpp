@@ -148,10 +148,15 @@ void TimeIntegrator::tryStep(State& s, double h) {
   try {
     newton_.solve(p, x);
   } catch (const SingularMatrixError& e) {
+    // Singular at an iterate of a diverging step, or at every iterate of a model without
+    // mass or constraint somewhere: a smaller step tells them apart (when halvings are
+    // allowed; the message names the column either way).
     std::ostringstream os;
     os << "singular iteration matrix at t = " << s.t + h;
     if (e.column() >= 0) os << "; unconstrained or massless: " << sys_.dofs().label(e.column());
-    throw NumericalError(os.str(), s.t + h);
+    NewtonRecord rec;
+    rec.worstIndex = e.column();
+    throw ConvergenceError(os.str(), rec, s.t + h);
   } catch (const ConvergenceError& e) {
     std::ostringstream os;
     os << e.why() << " at t = " << s.t + h << " (h = " << h << "); max |residual| = " << e.record().residual;

@@ -10,12 +10,12 @@
 #include <map>
 
 #include "constraints/prescribed_coordinates.h"
+#include "constraints/prismatic_guide.h"
+#include "core/expression.h"
 #include "core/time_function.h"
 #include "elements/beam_ge2d.h"
 #include "elements/beam_sensor.h"
 #include "elements/loads/distributed_load.h"
-#include "constraints/prismatic_guide.h"
-#include "core/expression.h"
 #include "elements/sliding_beam2d.h"
 #include "output/energy_sensor.h"
 #include "tests/support/model_run.h"
@@ -64,7 +64,8 @@ double lastEvent(const RunResult& r, const std::string& what) {
 double maxDiffUntil(const RunResult& a, const RunResult& b, const std::string& col, double tMax) {
   const auto ta = a.sensors.column("t"), va = a.sensors.column(col), vb = b.sensors.column(col);
   double d = 0;
-  for (std::size_t i = 0; i < std::min(va.size(), vb.size()) && ta[i] <= tMax; ++i) d = std::max(d, std::abs(va[i] - vb[i]));
+  for (std::size_t i = 0; i < std::min(va.size(), vb.size()) && ta[i] <= tMax; ++i)
+    d = std::max(d, std::abs(va[i] - vb[i]));
   return d;
 }
 
@@ -136,9 +137,10 @@ TEST(Retrieval, EnergyBalanceClosesAcrossEveryEvent) {
     ++checked;
   }
   EXPECT_GE(checked, 3);
-  std::printf("[table] retrieval to 5.8 s, remeshRatio 2.5: %ld events, transfer energy %.4g J, balance %.4g J, "
-              "largest unbooked change at an event %.2e of the energy\n",
-              r.counters.topologyEvents, r.counters.transferEnergy, bal.back(), worst);
+  std::printf(
+      "[table] retrieval to 5.8 s, remeshRatio 2.5: %ld events, transfer energy %.4g J, balance %.4g J, "
+      "largest unbooked change at an event %.2e of the energy\n",
+      r.counters.topologyEvents, r.counters.transferEnergy, bal.back(), worst);
 }
 
 // Until 5.8 s the tip moves as in the run without re-referencing, to within that run's
@@ -210,9 +212,14 @@ double deployedTip(const RunResult& r, double a) {
 }
 
 RunResult deploy(double v) {
-  Scene sc = test::loadModel("models/demos/spaghetti_deploy.xml",
-                             {{"v", test::formatNumber(v)}, {"n", "120"}, {"s_out", "1.5"}, {"Ta", "2"}, {"dt", "0.01"},
-                              {"tEnd", "1.5/v + 2"}, {"remesh", "2"}, {"clamp", "1"}});
+  Scene sc = test::loadModel("models/demos/spaghetti_deploy.xml", {{"v", test::formatNumber(v)},
+                                                                   {"n", "120"},
+                                                                   {"s_out", "1.5"},
+                                                                   {"Ta", "2"},
+                                                                   {"dt", "0.01"},
+                                                                   {"tEnd", "1.5/v + 2"},
+                                                                   {"remesh", "2"},
+                                                                   {"clamp", "1"}});
   RunResult r = sc.model.run();
   EXPECT_TRUE(r.ok()) << r.reason;
   return r;
@@ -229,8 +236,8 @@ TEST(Deployment, QuasiStaticDeploymentMatchesClampedCantileverStatics) {
   for (double a : {0.5, 1.0, 1.4}) {
     const double ref = cantileverTip(a), d05 = std::abs(deployedTip(slow, a) - ref),
                  d10 = std::abs(deployedTip(faster, a) - ref);
-    std::printf("[table] overhang %.1f m: static tip %.5e m, deployed at 0.05 m/s differs by %.2e (0.1 m/s: %.2e)\n",
-                a, ref, d05 / std::abs(ref), d10 / std::abs(ref));
+    std::printf("[table] overhang %.1f m: static tip %.5e m, deployed at 0.05 m/s differs by %.2e (0.1 m/s: %.2e)\n", a,
+                ref, d05 / std::abs(ref), d10 / std::abs(ref));
     EXPECT_LT(d05, 0.02 * std::abs(ref)) << a;
     EXPECT_LT(d05, d10) << a;  // it is the dynamic response: it falls with the speed
   }
@@ -246,7 +253,9 @@ RunResult slide(double v, bool stowed) {
   auto& b = m.add<SlidingBeam2D>(
       "b", sec, std::vector<SlidingBeam2D::DomainSpec>{{"inside", 1.0, nIn, {}}, {"outside", 5.0, nOut, {}}},
       std::nullopt, stowed ? -5.0 : 0.0, 0.0, 0.0);
-  b.addInitialField(-1, 0, nullptr, std::make_shared<Expression>(test::formatNumber(v), ParameterSet{}, std::vector<std::string>{"xi"}));
+  b.addInitialField(
+      -1, 0, nullptr,
+      std::make_shared<Expression>(test::formatNumber(v), ParameterSet{}, std::vector<std::string>{"xi"}));
   SlidingBeam2D::Rereferencing r;
   r.ratio = 2;
   b.setRereferencing(r);
@@ -321,13 +330,12 @@ TEST(Deployment, RotatingBoomIsBornOnTheHubFromStowed) {
 // sliding beam: a row may exceed it only at the step that triggers an event (the next
 // row is back within), or where the shortest domain is down to one element.
 TEST(ShippedModels, ElementMaterialLengthsStayWithinTheRemeshRatio) {
-  for (const char* file :
-       {"models/paper/sliding_spaghetti.xml", "models/paper/sliding_spaghetti_static.xml",
-        "models/paper/sliding_spaghetti_modes.xml", "models/paper/sliding_spaghetti_static_path.xml",
-        "models/paper/axial_rod_sbf.xml", "models/paper/axially_moving_beam.xml", "models/demos/spaghetti_deploy.xml",
-        "models/demos/rotating_deployment.xml", "models/demos/vehicle_bridge.xml",
-        "models/benchmarks/moving_load_bridge.xml", "models/benchmarks/travelling_string.xml",
-        "models/benchmarks/travelling_beam_modes.xml"}) {
+  for (const char* file : {"models/paper/sliding_spaghetti.xml", "models/paper/sliding_spaghetti_static.xml",
+                           "models/paper/sliding_spaghetti_modes.xml", "models/paper/sliding_spaghetti_static_path.xml",
+                           "models/paper/axial_rod_sbf.xml", "models/paper/axially_moving_beam.xml",
+                           "models/demos/spaghetti_deploy.xml", "models/demos/rotating_deployment.xml",
+                           "models/demos/vehicle_bridge.xml", "models/benchmarks/moving_load_bridge.xml",
+                           "models/benchmarks/travelling_string.xml", "models/benchmarks/travelling_beam_modes.xml"}) {
     Scene sc = test::loadModel(file);
     std::vector<std::pair<const SlidingBeam2D*, std::string>> beams;
     for (const auto& c : sc.model.system().components())

@@ -94,7 +94,8 @@ TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
 // bridge's end) collapses: the run stops with the reason, never a crash or NaN. (A domain
 // outside a guide vanishes instead: tests/integration/test_deployment.cpp.)
 TEST(Robustness, CollapsingDomainStops) {
-  const auto r = runCli(test::sourcePath("models/benchmarks/moving_load_bridge.xml"), "--set x1=10.5 --set n=16 --set v=2");
+  const auto r =
+      runCli(test::sourcePath("models/benchmarks/moving_load_bridge.xml"), "--set x1=10.5 --set n=16 --set v=2");
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("domain 'right' collapsed"), std::string::npos) << r.err;
   EXPECT_NE(r.runJson.find("\"status\": \"failed\""), std::string::npos);

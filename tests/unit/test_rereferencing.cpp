@@ -66,9 +66,9 @@ struct TwoDomains {
   Model m;
   SlidingBeam2D* beam = nullptr;
   explicit TwoDomains(double Xmid) {
-    beam = &m.add<SlidingBeam2D>(
-        "b", kSection, std::vector<SlidingBeam2D::DomainSpec>{{"a", 1.0, 10, {}}, {"c", 1.0, 10, Xmid}},
-        std::nullopt, 0.0, 0.0, 0.0);
+    beam = &m.add<SlidingBeam2D>("b", kSection,
+                                 std::vector<SlidingBeam2D::DomainSpec>{{"a", 1.0, 10, {}}, {"c", 1.0, 10, Xmid}},
+                                 std::nullopt, 0.0, 0.0, 0.0);
     SlidingBeam2D::Rereferencing r;
     r.ratio = 1.5;
     r.ratioGiven = true;
