@@ -131,24 +131,20 @@ void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, Newton
 }
 
 // The increment norm weighs with the iterate's own magnitude (T-35), so an iterate that
-// has run away (|x| ~ 1e26 after a divergent stretch) would meet a tolerance of its own
-// size. Measured in the start point's weights, a converged step moves far less than
-// 1e12 tolerances; an iterate beyond that is divergence, never a solution.
+// has run away (|x| ~ 1e26 after a divergent stretch, seen on the spaghetti's retrieval)
+// would meet a tolerance of its own size. No step of a model moves its coordinates by
+// 1e8 times the model's size (the largest coordinate at the step's start, at least 1):
+// an iterate beyond that is divergence, never a solution.
 void NewtonSolver::checkScale(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, int nq, NewtonRecord& fail) const {
-  double worst = 0;
-  for (int i = 0; i < nq; ++i) {
-    const double v = std::abs(x[i] - x0[i]) / toleratedError(opt_, x0[i]);
-    if (v > worst) {
-      worst = v;
-      fail.worstIndex = i;
-    }
-  }
-  if (!(worst <= 1e12)) {
-    fail.increment = worst;
+  if (nq == 0) return;
+  const double size = std::max(1.0, x0.head(nq).cwiseAbs().maxCoeff());
+  const double moved = (x.head(nq) - x0.head(nq)).cwiseAbs().maxCoeff(&fail.worstIndex);
+  if (!(moved <= 1e8 * size)) {
+    fail.increment = moved;
     fail.residual = r_.cwiseAbs().maxCoeff();
-    throw ConvergenceError(
-        "Newton ran away: the iterate is " + std::to_string(worst) + " tolerances from the step's start (divergence)",
-        fail);
+    throw ConvergenceError("Newton ran away: the iterate moved " + std::to_string(moved) +
+                               " from the step's start, a model of size " + std::to_string(size) + " (divergence)",
+                           fail);
   }
 }
 
