@@ -15,6 +15,7 @@
 #include "core/time_function.h"
 #include "elements/beam_ge2d.h"
 #include "elements/beam_sensor.h"
+#include "elements/body_sensor.h"
 #include "elements/loads/distributed_load.h"
 #include "elements/sliding_beam2d.h"
 #include "output/energy_sensor.h"
@@ -244,8 +245,8 @@ TEST(Deployment, QuasiStaticDeploymentMatchesClampedCantileverStatics) {
 }
 
 // A straight beam sliding freely through the guide at speed v, nothing doing work: births,
-// deaths and re-referencings move no energy (the fields are linear, the transfer exact)
-// and the motion stays the rigid translation, x_tip = x_tip(0) + v t.
+// deaths and re-referencings move no energy and no momentum (the fields are linear, the
+// transfer exact) and the motion stays the rigid translation, x_tip = x_tip(0) + v t.
 RunResult slide(double v, bool stowed) {
   Model m;
   const BeamSection sec = BeamSection::fromMaterial(1e7, 0.0, 5.0 / 6.0, 1e3, 1.0, 0.2);
@@ -262,6 +263,7 @@ RunResult slide(double v, bool stowed) {
   m.add<PrismaticGuide>("g", b, 0, FrameSpec::ground(1, 0, 0), PrismaticGuide::Options{});
   m.addSensor<BeamSensor>("tip", b, BeamSensor::Where::Xi, 6.0, std::vector<std::string>{"x", "y"});
   m.addSensor<EnergySensor>("energy");
+  m.addSensor<MomentumSensor>("momentum");
   IntegratorOptions o;
   o.dt = 1e-3;
   o.newton.rtol = o.newton.atol = 1e-14;  // the rigid motion is exact up to Newton's tolerance
@@ -274,12 +276,15 @@ RunResult slide(double v, bool stowed) {
 void expectRigidSlide(const RunResult& r, double x0, double v) {
   const auto t = r.sensors.column("t"), x = r.sensors.column("tip.x"), y = r.sensors.column("tip.y"),
              T = r.sensors.column("energy.kinetic"), W = r.sensors.column("energy.strain"),
-             bal = r.sensors.column("energy.balance"), tr = r.sensors.column("energy.transfer");
-  const double T0 = 0.5 * 200 * 6 * v * v;  // ρA L v²/2
+             bal = r.sensors.column("energy.balance"), tr = r.sensors.column("energy.transfer"),
+             px = r.sensors.column("momentum.px"), py = r.sensors.column("momentum.py");
+  const double T0 = 0.5 * 200 * 6 * v * v, p0 = 200 * 6 * v;  // ρA L v²/2, ρA L v
   for (std::size_t i = 0; i < t.size(); ++i) {
     ASSERT_NEAR(x[i], x0 + v * t[i], 1e-10) << t[i];
     ASSERT_NEAR(y[i], 0.0, 1e-12) << t[i];
     ASSERT_NEAR(T[i], T0, 1e-9 * T0) << t[i];
+    ASSERT_NEAR(px[i], p0, 1e-9 * std::abs(p0)) << t[i];
+    ASSERT_NEAR(py[i], 0.0, 1e-9 * std::abs(p0)) << t[i];
     ASSERT_NEAR(W[i], 0.0, 1e-9 * T0) << t[i];
     ASSERT_NEAR(tr[i], 0.0, 1e-9 * T0) << t[i];
     ASSERT_NEAR(bal[i], 0.0, 1e-9 * T0) << t[i];
