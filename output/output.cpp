@@ -109,6 +109,10 @@ void Output::step(const State& s) {
   if (due(s.t, t0_, vtkEvery_, frameCount_)) writeFrame(s);
 }
 
+void Output::substep(const State& s) {
+  if (needEnergy_) energy_.update(sys_, s, false);
+}
+
 void Output::pathIncrement(const State& s, int k) {
   if (needEnergy_) energy_.start(sys_, s);
   writeRow(s);

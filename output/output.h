@@ -43,6 +43,9 @@ class Output {
   void pathIncrement(const State& s, int k);
   /// An accepted time step.
   void step(const State& s);
+  /// A state inside a nominal step (after a step halving): the work integrals take it in;
+  /// nothing is written.
+  void substep(const State& s);
   /// A topology event at s (after it) changed kinetic + strain energy by dE [J]: the
   /// energy account books it as its own channel and restarts its work increments.
   void topologyEvent(const State& s, double dE);

@@ -193,6 +193,9 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
   predictorWeight_ = -1.0;  // retry from the predictor that does not extrapolate a_n
   ++stats_.halvings;
   advance(s, h / 2, depth + 1);
+  // The first half's end is inside the nominal step: each such point is reported once
+  // (the second half ends where its parent's first half or the nominal step ends).
+  if (substep_) substep_(s);
   advance(s, h / 2, depth + 1);
 }
 

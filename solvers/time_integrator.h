@@ -14,6 +14,7 @@
 #pragma once
 #include <atomic>
 #include <functional>
+#include <utility>
 
 #include "core/system.h"
 #include "solvers/newton.h"
@@ -54,6 +55,10 @@ class TimeIntegrator {
   /// before tEnd, after a step at which `pause` answers true (a topology event is due).
   bool run(State& s, double tEnd, const std::function<void(const State&)>& accepted,
            const std::atomic<bool>* stop = nullptr, const std::function<bool(const State&)>& pause = {});
+  /// Called with the state at the end of every sub-step a halving inserts inside a
+  /// nominal step (not at the nominal step's end, which `run` reports), so that work
+  /// integrals (the energy account) follow the steps actually taken.
+  void setSubstepObserver(std::function<void(const State&)> f) { substep_ = std::move(f); }
   const IntegratorStats& stats() const;
   const IntegratorOptions& options() const { return opt_; }
 
@@ -72,6 +77,7 @@ class TimeIntegrator {
   NewtonSolver newton_;
   mutable IntegratorStats stats_;
   double hCurrent_ = 0;
+  std::function<void(const State&)> substep_;
 };
 
 /// Consistent initial conditions on their own (used by TimeIntegrator::initialize).

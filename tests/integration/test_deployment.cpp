@@ -115,9 +115,9 @@ TEST(Retrieval, OnceInsideTheBeamMovesRigidlyWithTheRetrieval) {
 // event the balance moves by the steps' own drift plus at most 1 % of the event's change
 // and 1e-6 of the energy (the restart replaces the trapezoidal recursion's acceleration
 // by the consistent one, an O(h) effect measured at 1.1e-7 of the energy here; a change
-// left out of the account would move it by 100 % of itself). Until 5.8 s,
-// before the whip of the short end needs step halvings (whose sub-steps the account's
-// per-step work increments do not see).
+// left out of the account would move it by 100 % of itself). Until 5.8 s, before the
+// whip of the short end makes the balance alternate from step to step (unresolved in Δt,
+// docs/validation.md), which would hide an event's jump in the steps' own drift.
 TEST(Retrieval, EnergyBalanceClosesAcrossEveryEvent) {
   const RunResult& r = retrieval({2.5, 5.8});
   const auto t = r.sensors.column("t"), bal = r.sensors.column("energy.balance"),

@@ -6,8 +6,10 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
+#include "elements/forces/spring_damper.h"
 #include "elements/point_mass2d.h"
 #include "model/model.h"
 #include "solvers/time_integrator.h"
@@ -131,6 +133,47 @@ TEST_F(OscillatorTest, TrapezoidalRuleConservesEnergyOnALinearSystem) {
   EXPECT_LT(drift, 1e-12);
   run(options(IntegratorOptions::Scheme::GeneralizedAlpha, 0.05, 0.5), 200, &drift);
   EXPECT_GT(drift, 1e-4) << "generalized-α with ρ∞ < 1 dissipates: the check can fail";
+}
+
+// A step halving inserts states inside a nominal step; the integrator reports each of them
+// once, in order, to the sub-step observer (the energy account integrates work over
+// them, docs/theory.md §T-9), and never the nominal step's end. A point mass whirling on
+// a stiff spring to ground (geometrically nonlinear: the spring's direction turns), with
+// Newton allowed too few iterations for the full step, makes every step halve, most of
+// them more than once.
+TEST(HalvedSteps, EverySubstepIsReportedOnceAndInOrder) {
+  Model m;
+  auto& mass = m.add<PointMass2D>("m", 1.0, 1.0, 0.0);
+  Attachment a;
+  a.coords = {mass.coord(0), mass.coord(1), -1, -1, -1};
+  a.G[0][0] = a.G[1][1] = 1;
+  m.add<SpringDamper>("s", MarkerSpec::ground(0, 0, 0), MarkerSpec::on(a, 0, 0, 0), 400.0, 0.0, 0.5);
+  m.finalize();
+  System& sys = m.system();
+  IntegratorOptions o;
+  o.dt = 0.1;
+  o.maxHalvings = 10;
+  o.newton.maxIterations = 3;
+  TimeIntegrator ti(sys, o);
+  std::vector<double> inside;
+  ti.setSubstepObserver([&](const State& x) { inside.push_back(x.t); });
+  State s = sys.makeState(0.0);
+  s.zd[sys.dofs().index(mass.coord(1))] = 12.0;  // whirls and stretches the spring
+  ti.initialize(s);
+  std::size_t seen = 0;
+  for (int n = 1; n <= 40; ++n) {
+    const double t0 = s.t;
+    ti.step(s);
+    for (; seen < inside.size(); ++seen) {
+      EXPECT_GT(inside[seen], seen ? std::max(t0, inside[seen - 1]) : t0) << "step " << n;
+      EXPECT_LT(inside[seen], s.t - 1e-12) << "step " << n;
+    }
+  }
+  std::printf("[table] whirling mass, dt = 0.1 s, 3 Newton iterations: %ld halvings in 40 steps\n",
+              ti.stats().halvings);
+  // Each halving splits one interval in two: one new point inside.
+  EXPECT_GT(ti.stats().halvings, 0) << "the case must halve to test anything";
+  EXPECT_EQ(static_cast<long>(inside.size()), ti.stats().halvings);
 }
 
 }  // namespace
