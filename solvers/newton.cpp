@@ -45,13 +45,22 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
   eqScale_.resize(0);  // formed again from the new matrix
 }
 
-double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x, bool rescale) {
+bool NewtonSolver::weightsMoved(const Eigen::VectorXd& x) const {
+  // |w(x) − w(x_s)| ≤ rtol |x − x_s|: an O(n) bound instead of the O(nnz) product.
+  for (int j = 0; j < absJ_.n; ++j)
+    if (opt_.rtol * std::abs(x[j] - scaleAt_[j]) > 0.1 * toleratedError(opt_, scaleAt_[j])) return true;
+  return false;
+}
+
+double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
   if (rows_ != r.size()) return std::numeric_limits<double>::infinity();
   // (T-57): R_i = Σ_j |J_ij| w_j with the weights of the increment norm at x, the
   // residual of row i that coordinate errors of the tolerated size produce at most;
-  // formed at the first iterate of a solve (the weights change little within one).
-  if (rescale || eqScale_.size() != rows_) {
+  // formed with each new matrix and again when the weights have moved by 10 % since
+  // (between the steps of a smooth motion they move by far less).
+  if (eqScale_.size() != rows_ || weightsMoved(x)) {
     eqScale_.setZero(rows_);
+    scaleAt_ = x.head(absJ_.n);
     for (int j = 0; j < absJ_.n; ++j) {
       const double w = toleratedError(opt_, x[j]);
       for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
@@ -167,7 +176,6 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       refresh(p, x);
     }
     double prev = 0;
-    double lastIncrement = 0;  // ‖Δ‖ last applied: R is formed again when it moved the weights by 10 %
     double eta = (attempt == 0 && opt_.trustPreviousRate) ? std::pow(std::max(eta_, 1e-8), 0.8) : 1.0;
     // γ of earlier solves, decaying: a calibration that is not renewed loosens slowly.
     double gammaStep = attempt == 0 ? 0.5 * gamma_ : 0.0;
@@ -179,7 +187,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // Residual test (T-57): the increment this residual would cause is estimated as
       // γ ρ, with γ the largest ratio ‖Δ‖/ρ seen; when that is a tenth of the tolerance,
       // x is accepted as it is, without solving for that increment.
-      const double rho = opt_.residualTest ? scaledResidual(r_, x, it == 1 || opt_.rtol * lastIncrement > 0.1) : 0.0;
+      const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
       if (opt_.residualTest && it > 1 && (rho == 0.0 || (gammaStep > 0 && gammaStep * rho <= opt_.residualSafety))) {
         checkScale(x, x0, nq, fail);
         eta_ = eta;
@@ -255,7 +263,6 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       }
       applyResolved(p, x, fail);  // an iterate the residual test may accept
       prev = n;
-      lastIncrement = n;
     }
     if (!restart) {
       reason = "Newton did not converge in " + std::to_string(opt_.maxIterations) + " iterations";

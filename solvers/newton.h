@@ -108,10 +108,11 @@ class NewtonSolver {
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Keeps |J| over the coordinate columns of the iteration matrix for (T-57).
   void equationScales(const CscMatrix& J, int nq);
-  /// ρ = max_i |r_i| / R_i (T-57), with R formed at x when `rescale` (the first iterate
-  /// of a solve, or after an increment that changed the weights w by more than 10 %) or
-  /// after a new matrix; +∞ before any matrix or for a residual in a row of zero scale.
-  double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x, bool rescale);
+  /// ρ = max_i |r_i| / R_i (T-57), with R formed at x after a new matrix or when the
+  /// weights w at x differ by more than 10 % from those R was formed with; +∞ before any
+  /// matrix or for a residual in a row of zero scale.
+  double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x);
+  bool weightsMoved(const Eigen::VectorXd& x) const;
   /// Applies the accepted increment and throws ConvergenceError when what rounding lost
   /// of it leaves an equation out of balance (see the header comment).
   void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);
@@ -123,6 +124,7 @@ class NewtonSolver {
   CscMatrix absJ_;           // |J| of the current factorization, coordinate columns
   int rows_ = -1;            // rows of that matrix
   Eigen::VectorXd eqScale_;  // R of (T-57)
+  Eigen::VectorXd scaleAt_;  // the coordinates R was formed at
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   double normJ_ = 0;       // max sampled ‖J‖∞ over the coordinate block

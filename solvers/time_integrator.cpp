@@ -178,8 +178,11 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
     tryStep(s, h);
     return;
   }
-  const State saved = s;
-  const Eigen::VectorXd savedAcc = acc_;
+  // The step's start, to retry from: one buffer per halving depth, reused every step
+  // (no allocation after the first steps).
+  if (saved_.size() <= static_cast<std::size_t>(depth)) saved_.resize(depth + 1);
+  saved_[depth].first = s;
+  saved_[depth].second = acc_;
   try {
     tryStep(s, h);
     return;
@@ -188,8 +191,8 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
       throw ConvergenceError(std::string(e.what()) + " (after " + std::to_string(depth) + " step halvings)", e.record(),
                              e.time());
   }
-  s = saved;
-  acc_ = savedAcc;
+  s = saved_[depth].first;
+  acc_ = saved_[depth].second;
   predictorWeight_ = -1.0;  // retry from the predictor that does not extrapolate a_n
   ++stats_.halvings;
   advance(s, h / 2, depth + 1);
