@@ -1,6 +1,7 @@
 #include "elements/loads/distributed_load.h"
 
-#include "core/autodiff.h"
+#include <algorithm>
+
 #include "core/errors.h"
 
 namespace slidebeam {
@@ -96,14 +97,22 @@ void DistributedLoad::addResidual(const Eval& ev, double* r) const {
 void DistributedLoad::addJacobian(const Eval& ev, const JacobianCoefficients& jc, SparseAssembler& J) const {
   const double s = factor(ev);
   if (s == 0.0 || jc.k == 0.0) return;
-  double Q[8], zero[8] = {0, 0, 0, 0, 0, 0, 0, 0}, Je[64];
+  // elementLoad is linear in Q_e: its tangent is constant and symmetric, written out here
+  // (the AD of the same function cost as much as the beam's own at every new matrix):
+  // with g_c = s (h/2) f_c / l0, ∂r_c/∂a = ∂r_{3+c}/∂a = −g_c, ∂r_c/∂b = ∂r_{3+c}/∂b = g_c,
+  // and the transposed entries in the rows of a and b.
+  double Je[64];
   std::size_t b = 0;
   for (const Elem& x : elems_) {
     if (x.idx[6] < 0) continue;
-    for (int i = 0; i < 8; ++i) Q[i] = ev.z[x.idx[i]];
-    localJacobian<8>(
-        Q, zero, zero, jc,
-        [&](const auto* q, const auto*, const auto*, auto* r) { elementLoad(f_, x.half, x.inv_l0, s, q, r); }, Je);
+    std::fill(Je, Je + 64, 0.0);
+    for (int c = 0; c < 3; ++c) {
+      const double g = jc.k * s * x.half * f_[c] * x.inv_l0;
+      for (int row : {c, 3 + c}) {
+        Je[row + 8 * 6] = Je[6 + 8 * row] = -g;
+        Je[row + 8 * 7] = Je[7 + 8 * row] = g;
+      }
+    }
     J.add(blocks_[b++], Je);
   }
   for (const EndTerm& t : ends_) {
