@@ -46,10 +46,12 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
 }
 
 bool NewtonSolver::weightsMoved(const Eigen::VectorXd& x) const {
-  // |w(x) − w(x_s)| ≤ rtol |x − x_s|: an O(n) bound instead of the O(nnz) product.
-  for (int j = 0; j < absJ_.n; ++j)
-    if (opt_.rtol * std::abs(x[j] - scaleAt_[j]) > 0.1 * toleratedError(opt_, scaleAt_[j])) return true;
-  return false;
+  // |w(x) − w(x_s)| ≤ rtol |x − x_s|: an O(n) bound instead of the O(nnz) product
+  // (w = atol + rtol |x|, toleratedError, in array form).
+  const int n = absJ_.n;
+  const auto xs = scaleAt_.head(n).array();
+  const auto moved = opt_.rtol * (x.head(n).array() - xs).abs() - 0.1 * (opt_.atol + opt_.rtol * xs.abs());
+  return n > 0 && moved.maxCoeff() > 0;
 }
 
 double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
@@ -66,13 +68,13 @@ double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::Vecto
       for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
     }
   }
-  double m = 0;
-  for (int i = 0; i < r.size(); ++i) {
-    if (r[i] == 0.0) continue;
-    if (!(eqScale_[i] > 0)) return std::numeric_limits<double>::infinity();
-    m = std::max(m, std::abs(r[i]) / eqScale_[i]);
-  }
-  return m;
+  // Rows with r_i = 0 count 0; a non-zero residual in a row without scale is +∞
+  // (vectorized: the scale is floored only to keep 0/0 out of the maximum; a NaN in r
+  // propagates to ρ, which the caller treats as no test).
+  const auto a = r.array().abs();
+  const auto sc = eqScale_.array();
+  if (((a > 0) && !(sc > 0)).any()) return std::numeric_limits<double>::infinity();
+  return (a / sc.max(std::numeric_limits<double>::min())).maxCoeff<Eigen::PropagateNaN>();
 }
 
 void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail) {
@@ -146,9 +148,11 @@ void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, Newton
 // an iterate beyond that is divergence, never a solution.
 void NewtonSolver::checkScale(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, int nq, NewtonRecord& fail) const {
   if (nq == 0) return;
-  const double size = std::max(1.0, x0.head(nq).cwiseAbs().maxCoeff());
-  const double moved = (x.head(nq) - x0.head(nq)).cwiseAbs().maxCoeff(&fail.worstIndex);
+  // Vectorized maxima without the index (a NaN propagates); the index only for the message.
+  const double size = std::max(1.0, x0.head(nq).cwiseAbs().maxCoeff<Eigen::PropagateNaN>());
+  const double moved = (x.head(nq) - x0.head(nq)).cwiseAbs().maxCoeff<Eigen::PropagateNaN>();
   if (!(moved <= 1e8 * size)) {
+    (x.head(nq) - x0.head(nq)).cwiseAbs().maxCoeff(&fail.worstIndex);
     fail.increment = moved;
     fail.residual = r_.cwiseAbs().maxCoeff();
     throw ConvergenceError("Newton ran away: the iterate moved " + std::to_string(moved) +
