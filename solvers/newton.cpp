@@ -46,12 +46,10 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
 }
 
 bool NewtonSolver::weightsMoved(const Eigen::VectorXd& x) const {
-  // |w(x) − w(x_s)| ≤ rtol |x − x_s|: an O(n) bound instead of the O(nnz) product
-  // (w = atol + rtol |x|, toleratedError, in array form).
+  // |w(x) − w(x_s)| ≤ rtol |x − x_s|: an O(n) bound instead of the O(nnz) product, against
+  // the weights w(x_s) the scales were formed with.
   const int n = absJ_.n;
-  const auto xs = scaleAt_.head(n).array();
-  const auto moved = opt_.rtol * (x.head(n).array() - xs).abs() - 0.1 * (opt_.atol + opt_.rtol * xs.abs());
-  return n > 0 && moved.maxCoeff() > 0;
+  return (opt_.rtol * (x.head(n) - scaleAt_).array().abs() > 0.1 * scaleWeight_.array()).any();
 }
 
 double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
@@ -63,8 +61,9 @@ double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::Vecto
   if (eqScale_.size() != rows_ || weightsMoved(x)) {
     eqScale_.setZero(rows_);
     scaleAt_ = x.head(absJ_.n);
+    scaleWeight_.resize(absJ_.n);
     for (int j = 0; j < absJ_.n; ++j) {
-      const double w = toleratedError(opt_, x[j]);
+      const double w = scaleWeight_[j] = toleratedError(opt_, x[j]);
       for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
     }
   }

@@ -119,12 +119,13 @@ class NewtonSolver {
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
-  double eta_ = 1.0;         // contraction estimate carried between solves
-  double gamma_ = 0.0;       // largest ‖Δ‖/ρ seen (T-57), carried between solves
-  CscMatrix absJ_;           // |J| of the current factorization, coordinate columns
-  int rows_ = -1;            // rows of that matrix
-  Eigen::VectorXd eqScale_;  // R of (T-57)
-  Eigen::VectorXd scaleAt_;  // the coordinates R was formed at
+  double eta_ = 1.0;             // contraction estimate carried between solves
+  double gamma_ = 0.0;           // largest ‖Δ‖/ρ seen (T-57), carried between solves
+  CscMatrix absJ_;               // |J| of the current factorization, coordinate columns
+  int rows_ = -1;                // rows of that matrix
+  Eigen::VectorXd eqScale_;      // R of (T-57)
+  Eigen::VectorXd scaleAt_;      // the coordinates R was formed at
+  Eigen::VectorXd scaleWeight_;  // the weights w it was formed with
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   double normJ_ = 0;       // max sampled ‖J‖∞ over the coordinate block

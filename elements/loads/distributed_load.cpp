@@ -9,10 +9,9 @@ namespace {
 
 // −∂W_ext/∂Q_e for one element of a sliding beam, Q_e = (q(6), a, b):
 // W_ext = (l/l0)(h/2) f·(q_a + q_b), l = a − b.
-template <class S>
-void elementLoad(const double* f, double half, double inv_l0, double factor, const S* Q, S* r) {
-  const S phi = (Q[6] - Q[7]) * inv_l0;
-  S w = 0.0 * Q[0];
+void elementLoad(const double* f, double half, double inv_l0, double factor, const double* Q, double* r) {
+  const double phi = (Q[6] - Q[7]) * inv_l0;
+  double w = 0.0;
   for (int c = 0; c < 3; ++c) {
     r[c] -= factor * phi * half * f[c];
     r[3 + c] -= factor * phi * half * f[c];
@@ -102,10 +101,10 @@ void DistributedLoad::addJacobian(const Eval& ev, const JacobianCoefficients& jc
   // with g_c = s (h/2) f_c / l0, ∂r_c/∂a = ∂r_{3+c}/∂a = −g_c, ∂r_c/∂b = ∂r_{3+c}/∂b = g_c,
   // and the transposed entries in the rows of a and b.
   double Je[64];
+  std::fill(Je, Je + 64, 0.0);  // every element writes the same 24 entries; the rest stay 0
   std::size_t b = 0;
   for (const Elem& x : elems_) {
     if (x.idx[6] < 0) continue;
-    std::fill(Je, Je + 64, 0.0);
     for (int c = 0; c < 3; ++c) {
       const double g = jc.k * s * x.half * f_[c] * x.inv_l0;
       for (int row : {c, 3 + c}) {
