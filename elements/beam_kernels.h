@@ -4,6 +4,7 @@
 #pragma once
 #include <cmath>
 
+#include "core/sin_cos.h"
 #include "elements/beam_section.h"
 
 namespace slidebeam::kernels {
@@ -32,13 +33,12 @@ void internalForces(const BeamSection& p, double h, double beta, double cb, doub
 template <class S>
 inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta, double cb, double sb, const S* q,
                                  const S& J, const S& hl, S* f, S& W, S& lW) {
-  using std::cos;
-  using std::sin;
   const S Jh = J * inv_h;
   const S g0 = Jh * (q[3] - q[0]), g1 = Jh * (q[4] - q[1]);  // ∂u/∂X
   const S kap = Jh * (q[5] - q[2]);
   const S phi = beta + 0.5 * (q[2] + q[5]);
-  const S c = cos(phi), s = sin(phi);
+  S c, s;
+  sinCos(phi, s, c);  // (T-64)
   const S r0 = cb + g0, r1 = sb + g1;
   const S eps = c * r0 + s * r1 - 1.0;
   const S gam = -s * r0 + c * r1;
