@@ -13,12 +13,15 @@ namespace {
 struct Setup {
   Scene sc;
   State s;
-  std::unique_ptr<LinearSolver> lin = makeLinearSolver(LinearSolverKind::Klu);
+  std::unique_ptr<LinearSolver> lin;
   Eigen::VectorXd r;
-  explicit Setup(int n)
-      : sc(load("models/paper/sliding_spaghetti_static.xml",
-                {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}})),
-        s(sc.model.system().makeState()) {
+  // The guided sliding beam of the spaghetti with n elements.
+  explicit Setup(int n, LinearSolverKind kind = LinearSolverKind::Klu)
+      : Setup(load("models/paper/sliding_spaghetti_static.xml",
+                   {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}}),
+              kind) {}
+  Setup(Scene scene, LinearSolverKind kind) : sc(std::move(scene)), s(sc.model.system().makeState()) {
+    lin = makeLinearSolver(kind);
     for (int i = 0; i < sc.model.system().dofs().nFree(); ++i) s.z[i] += 1e-4 * std::sin(0.37 * i);
     sc.model.system().jacobian(s.eval(), coeffs());
     lin->analyze(sc.model.system().matrix());
@@ -77,18 +80,45 @@ void BM_SystemResidual(benchmark::State& st) {
     benchmark::DoNotOptimize(u.r.data());
   }
 }
+// One solve and one numeric factorization with KLU (arg 1 = 0) and the bordered block
+// solver (1), on the spaghetti's sliding beam (arg 2 = 0) or the cantilever of
+// cantilever_sudden_gravity.xml (1), n elements.
+Setup solverSetup(const benchmark::State& st) {
+  const auto kind = st.range(1) ? LinearSolverKind::Banded : LinearSolverKind::Klu;
+  const int n = static_cast<int>(st.range(0));
+  if (st.range(2) == 0) return Setup(n, kind);
+  return Setup(load("models/benchmarks/cantilever_sudden_gravity.xml", {{"n", std::to_string(n)}}), kind);
+}
+void solverCounters(benchmark::State& st, const Setup& u) {
+  st.counters["unknowns"] = u.sc.model.system().nUnknowns();
+  st.counters["nnz_LU"] = u.lin->factorSize().nnzL + u.lin->factorSize().nnzU;
+}
 void BM_LinearSolve(benchmark::State& st) {
-  Setup u(static_cast<int>(st.range(0)));
+  Setup u = solverSetup(st);
   u.sc.model.system().residual(u.s.eval(), u.r);
-  Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
+  const Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
+  Eigen::VectorXd x = b;
   for (auto _ : st) {
-    Eigen::VectorXd x = b;
+    x = b;
     u.lin->solve(x.data());
     benchmark::DoNotOptimize(x.data());
   }
+  solverCounters(st, u);
+}
+void BM_LinearFactorize(benchmark::State& st) {
+  Setup u = solverSetup(st);
+  for (auto _ : st) u.lin->factorize(u.sc.model.system().matrix());
+  solverCounters(st, u);
+}
+void solverCases(benchmark::internal::Benchmark* b) {
+  for (int model : {0, 1})
+    for (int n : {600, 6000})
+      for (int kind : {0, 1}) b->Args({n, kind, model});
+  b->Unit(benchmark::kMicrosecond);
 }
 BENCHMARK(BM_SystemResidual)->Arg(600)->Arg(30000)->Arg(102000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LinearSolve)->Arg(600)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LinearSolve)->Apply(solverCases);
+BENCHMARK(BM_LinearFactorize)->Apply(solverCases);
 
 }  // namespace
 }  // namespace slidebeam::bench

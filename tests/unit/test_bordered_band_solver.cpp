@@ -56,7 +56,7 @@ TEST(BorderedBandSolver, SolvesABeamChainWithMultipliersAndABorderToRoundOff) {
     s.factorize(c);
     EXPECT_FALSE(s.fellBack());
     EXPECT_EQ(s.structure().border, 1) << "the dense unknown";
-    EXPECT_LE(s.structure().lower + s.structure().upper, 24) << "a band, not the whole matrix";
+    EXPECT_LE(s.structure().maxLevel, 8) << "levels of a node or two, not the whole matrix";
     const double e = relativeError(s, A, 7);
     EXPECT_LT(e, 1e-12) << nodes << " nodes";
     EXPECT_EQ(s.determinantSign(), A.partialPivLu().determinant() < 0 ? -1 : 1);
@@ -67,6 +67,55 @@ TEST(BorderedBandSolver, SolvesABeamChainWithMultipliersAndABorderToRoundOff) {
     s.factorize(cb);
     EXPECT_LT(relativeError(s, B, 8), 1e-12);
     EXPECT_EQ(s.determinantSign(), B.partialPivLu().determinant() < 0 ? -1 : 1);
+  }
+}
+
+// The linearized stiffness of a slender half-circle arch of `nodes` nodes (EA/EI = 10⁹:
+// a node's block mixes scales of 10¹² and 10², turned by the element's angle so that
+// the soft directions hide in dense blocks of stiff entries), clamped by three
+// multipliers numbered last, shifted by −σ M with a lumped mass: σ above the lowest
+// eigenvalues makes it indefinite, as in a shift-invert eigen analysis.
+Eigen::MatrixXd slenderArch(int nodes, double sigma) {
+  const int nq = 3 * nodes, n = nq + 3;
+  const double h = M_PI / (nodes - 1), EA = 1e9, GA = 3e8, EI = 1.0, rhoA = 1.0, rhoI = 1e-7;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::Matrix<double, 3, 6> B;  // ε, γ, κ of the element from (u1, u2, θ) in its frame
+  B << -1 / h, 0, 0, 1 / h, 0, 0, 0, -1 / h, -0.5, 0, 1 / h, -0.5, 0, 0, -1 / h, 0, 0, 1 / h;
+  const Eigen::Matrix<double, 6, 6> Kl = h * B.transpose() * Eigen::Vector3d(EA, GA, EI).asDiagonal() * B;
+  for (int e = 0; e + 1 < nodes; ++e) {
+    const double beta = M_PI / 2 - (e + 0.5) * h, c = std::cos(beta), s = std::sin(beta);
+    Eigen::Matrix<double, 6, 6> T = Eigen::Matrix<double, 6, 6>::Identity();  // global → element frame
+    for (int a = 0; a < 2; ++a) T.block<2, 2>(3 * a, 3 * a) << c, s, -s, c;
+    A.block<6, 6>(3 * e, 3 * e) += T.transpose() * Kl * T;
+  }
+  for (int a = 0; a < nodes; ++a) {
+    const double w = (a == 0 || a == nodes - 1 ? 0.5 : 1.0) * h;
+    A(3 * a, 3 * a) -= sigma * rhoA * w;
+    A(3 * a + 1, 3 * a + 1) -= sigma * rhoA * w;
+    A(3 * a + 2, 3 * a + 2) -= sigma * rhoI * w;
+  }
+  for (int c = 0; c < 3; ++c) A(nq + c, c) = A(c, nq + c) = 1.0;
+  return A;
+}
+
+TEST(BorderedBandSolver, SolvesStiffIndefiniteBeamMatricesBackwardStably) {
+  // Backward error |A x − b| / (|A| |x| + |b|) at round-off (measured 8e-17 … 1e-22), and
+  // the determinant's sign that path following reads. (Explicitly inverted blocks, an
+  // earlier version, passed here but lost the deep arch's limit point and the modes'
+  // accuracy: tests/integration/test_path_following.cpp, test_modes_*.cpp.)
+  for (double sigma : {0.0, 1e3, 1e6}) {
+    const Eigen::MatrixXd A = slenderArch(120, sigma);
+    const CscMatrix c = toCsc(A);
+    BorderedBandSolver s;
+    s.analyze(c);
+    s.factorize(c);
+    ASSERT_FALSE(s.fellBack()) << sigma;
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0), x = b;
+    s.solve(x.data());
+    const double backward = (A * x - b).cwiseAbs().maxCoeff() /
+                            (A.cwiseAbs().rowwise().sum().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
+    EXPECT_LT(backward, 1e-15) << "sigma " << sigma;
+    EXPECT_EQ(s.determinantSign(), A.partialPivLu().determinant() < 0 ? -1 : 1) << sigma;
   }
 }
 

@@ -1,0 +1,186 @@
+#include "solvers/block_tridiagonal_lu.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/errors.h"
+
+namespace slidebeam {
+
+void BlockTridiagonalLU::setLevels(const std::vector<int>& sizes) {
+  sizes_ = sizes;
+  const int m = levels();
+  start_.assign(m + 1, 0);
+  base_.assign(m + 1, 0);
+  maxSize_ = 0;
+  for (int k = 0; k < m; ++k) {
+    require(sizes_[k] > 0, "BlockTridiagonalLU: a level without unknowns");
+    start_[k + 1] = start_[k] + sizes_[k];
+    base_[k + 1] = base_[k] + sizes_[k] * (size(k - 1) + sizes_[k] + size(k + 1));
+    maxSize_ = std::max(maxSize_, sizes_[k]);
+  }
+  levelOf_.resize(start_[m]);
+  for (int k = 0; k < m; ++k) std::fill(levelOf_.begin() + start_[k], levelOf_.begin() + start_[k + 1], k);
+  values_.assign(base_[m], 0.0);
+  work_.assign(static_cast<std::size_t>(2) * maxSize_, 0.0);
+  perm_.assign(start_[m], 0);
+  invDiag_.assign(start_[m], 0.0);
+  rowTiny_.assign(maxSize_, 0.0);
+}
+
+int BlockTridiagonalLU::offsetOf(int i, int j) const {
+  const int li = levelOf_[i], lj = levelOf_[j];
+  const int s = sizes_[li], p = size(li - 1), r = i - start_[li], c = j - start_[lj];
+  if (lj == li - 1) return base_[li] + r * p + c;
+  if (lj == li) return base_[li] + s * p + r * s + c;
+  if (lj == li + 1) return base_[li] + s * p + s * s + r * size(li + 1) + c;
+  return -1;
+}
+
+void BlockTridiagonalLU::clear() { std::fill(values_.begin(), values_.end(), 0.0); }
+
+namespace {
+
+// x = D⁻¹ v from D's in-place LU (P D = L U, unit L below the diagonal, 1/U_rr apart):
+// backward stable, unlike a product with an explicitly inverted block (a stiffness
+// block mixing EA/h and EI/h has a condition number of 10⁶ and more).
+template <int S>
+inline void luSolve(int s, const double* lu, const int* perm, const double* invDiag, const double* v, double* x) {
+  const int n = S ? S : s;
+  for (int r = 0; r < n; ++r) {
+    double y = v[perm[r]];
+    for (int c = 0; c < r; ++c) y -= lu[r * n + c] * x[c];
+    x[r] = y;
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double y = x[r];
+    for (int c = r + 1; c < n; ++c) y -= lu[r * n + c] * x[c];
+    x[r] = y * invDiag[r];
+  }
+}
+
+}  // namespace
+
+void BlockTridiagonalLU::factorize(double relativeTiny) {
+  sign_ = 1;
+  double* col = work_.data();  // a column of A_k,k+1 and its solution
+  for (int k = 0; k < levels(); ++k) {
+    const int s = sizes_[k], p = size(k - 1), n = size(k + 1), o = start_[k];
+    const double* lo = &values_[base_[k]];
+    double* d = &values_[base_[k]] + s * p;
+    double* g = d + s * s;
+    for (int r = 0; r < s; ++r) {  // the rows' own scales, before D_k is updated
+      double m = 0.0;
+      for (const double* v = lo + r * p; v < lo + r * p + p; ++v) m = std::max(m, std::abs(*v));
+      for (const double* v = d + r * s; v < d + r * s + s; ++v) m = std::max(m, std::abs(*v));
+      for (const double* v = g + r * n; v < g + r * n + n; ++v) m = std::max(m, std::abs(*v));
+      rowTiny_[r] = relativeTiny * m;
+    }
+    if (p > 0) {  // D_k = A_kk − A_k,k−1 G_k−1, G_k−1 being p × s
+      const double* gp = &values_[base_[k - 1]] + p * (size(k - 2) + p);
+      for (int r = 0; r < s; ++r)
+        for (int t = 0; t < p; ++t) {
+          const double l = lo[r * p + t];
+          if (l != 0.0)
+            for (int c = 0; c < s; ++c) d[r * s + c] -= l * gp[t * s + c];
+        }
+    }
+    // LU of D_k in place with partial pivoting; perm[r] = the row of D_k now at r.
+    int* perm = &perm_[o];
+    for (int r = 0; r < s; ++r) perm[r] = r;
+    for (int j = 0; j < s; ++j) {
+      int piv = j;
+      for (int r = j + 1; r < s; ++r)
+        if (std::abs(d[r * s + j]) > std::abs(d[piv * s + j])) piv = r;
+      if (!(std::abs(d[piv * s + j]) > rowTiny_[perm[piv]])) throw SingularMatrixError("block pivot", o + perm[piv]);
+      if (piv != j) {
+        std::swap_ranges(d + j * s, d + j * s + s, d + piv * s);
+        std::swap(perm[j], perm[piv]);
+        sign_ = -sign_;
+      }
+      if (d[j * s + j] < 0) sign_ = -sign_;
+      const double inv = 1.0 / d[j * s + j];
+      invDiag_[o + j] = inv;
+      for (int r = j + 1; r < s; ++r) {
+        const double l = d[r * s + j] * inv;
+        d[r * s + j] = l;
+        for (int c = j + 1; c < s; ++c) d[r * s + c] -= l * d[j * s + c];
+      }
+    }
+    // G_k = D_k⁻¹ A_k,k+1 (s × n), column by column.
+    for (int c = 0; c < n; ++c) {
+      for (int r = 0; r < s; ++r) col[r] = g[r * n + c];
+      luSolve<0>(s, d, perm, &invDiag_[o], col, col + s);
+      for (int r = 0; r < s; ++r) g[r * n + c] = col[s + r];
+    }
+  }
+}
+
+namespace {
+
+// One level of the forward solve, w_k = D_k⁻¹ (b_k − A_k,k−1 w_k−1), and of the backward
+// solve, x_k −= G_k x_k+1; sizes fixed at compile time where they are a node's 3 or 4
+// (the loops unrolled: twice as fast as with sizes known at run time), else at run time.
+template <int S, int P>
+void forwardLevel(int s, int p, const double* lo, const double* lu, const int* perm, const double* invDiag, double* bk,
+                  const double* wp) {
+  constexpr int maxS = S ? S : 64;
+  const int ns = S ? S : s, np = S ? P : p;
+  double tmp[maxS];
+  for (int r = 0; r < ns; ++r) {
+    double v = bk[r];
+    for (int c = 0; c < np; ++c) v -= lo[r * np + c] * wp[c];
+    tmp[r] = v;
+  }
+  luSolve<S>(ns, lu, perm, invDiag, tmp, bk);
+}
+
+template <int S, int N>
+void backwardLevel(int s, int n, const double* g, double* bk, const double* xn) {
+  const int ns = S ? S : s, nn = S ? N : n;
+  for (int r = 0; r < ns; ++r) {
+    double v = 0.0;
+    for (int c = 0; c < nn; ++c) v += g[r * nn + c] * xn[c];
+    bk[r] -= v;
+  }
+}
+
+// Dispatch on the two sizes: 3 and 4 fixed, anything else at run time.
+template <template <int, int> class Kernel, class... Args>
+void bySizes(int a, int b, Args... args) {
+  if (a == 3 && b == 3) return Kernel<3, 3>::run(a, b, args...);
+  if (a == 3 && b == 4) return Kernel<3, 4>::run(a, b, args...);
+  if (a == 4 && b == 3) return Kernel<4, 3>::run(a, b, args...);
+  if (a == 4 && b == 4) return Kernel<4, 4>::run(a, b, args...);
+  Kernel<0, 0>::run(a, b, args...);
+}
+template <int S, int P>
+struct Forward {
+  static void run(int s, int p, const double* lo, const double* lu, const int* perm, const double* invDiag, double* bk,
+                  const double* wp) {
+    forwardLevel<S, P>(s, p, lo, lu, perm, invDiag, bk, wp);
+  }
+};
+template <int S, int N>
+struct Backward {
+  static void run(int s, int n, const double* g, double* bk, const double* xn) { backwardLevel<S, N>(s, n, g, bk, xn); }
+};
+
+}  // namespace
+
+void BlockTridiagonalLU::solve(double* b) const {
+  require(maxSize_ <= 64 || levels() == 0, "BlockTridiagonalLU::solve: levels of at most 64 unknowns");
+  for (int k = 0; k < levels(); ++k) {
+    const int s = sizes_[k], p = size(k - 1);
+    const double* lo = &values_[base_[k]];
+    double* bk = b + start_[k];
+    bySizes<Forward>(s, p, lo, lo + s * p, &perm_[start_[k]], &invDiag_[start_[k]], bk, bk - p);
+  }
+  for (int k = levels() - 2; k >= 0; --k) {
+    const int s = sizes_[k], n = sizes_[k + 1];
+    bySizes<Backward>(s, n, &values_[base_[k]] + s * (size(k - 1) + s), b + start_[k], b + start_[k + 1]);
+  }
+}
+
+}  // namespace slidebeam
