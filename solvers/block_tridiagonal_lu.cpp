@@ -67,8 +67,8 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
   double* col = work_.data();  // a column of A_k,k+1 and its solution
   for (int k = 0; k < levels(); ++k) {
     const int s = sizes_[k], p = size(k - 1), n = size(k + 1), o = start_[k];
-    const double* lo = &values_[base_[k]];
-    double* d = &values_[base_[k]] + s * p;
+    double* lo = &values_[base_[k]];
+    double* d = lo + s * p;
     double* g = d + s * s;
     for (int r = 0; r < s; ++r) {  // the rows' own scales, before D_k is updated
       double m = 0.0;
@@ -90,6 +90,8 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
     int* perm = &perm_[o];
     for (int r = 0; r < s; ++r) perm[r] = r;
     for (int j = 0; j < s; ++j) {
+      // Partial pivoting on the entries as they are (pivots measured against their rows'
+      // scales left backward errors 50× larger on the stiff arch of the unit test).
       int piv = j;
       for (int r = j + 1; r < s; ++r)
         if (std::abs(d[r * s + j]) > std::abs(d[piv * s + j])) piv = r;
@@ -108,12 +110,17 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
         for (int c = j + 1; c < s; ++c) d[r * s + c] -= l * d[j * s + c];
       }
     }
-    // G_k = D_k⁻¹ A_k,k+1 (s × n), column by column.
-    for (int c = 0; c < n; ++c) {
-      for (int r = 0; r < s; ++r) col[r] = g[r * n + c];
-      luSolve<0>(s, d, perm, &invDiag_[o], col, col + s);
-      for (int r = 0; r < s; ++r) g[r * n + c] = col[s + r];
-    }
+    // F_k = D_k⁻¹ A_k,k−1 (s × p, over A_k,k−1) and G_k = D_k⁻¹ A_k,k+1 (s × n), column
+    // by column through the LU.
+    auto solveColumns = [&](double* m, int width) {
+      for (int c = 0; c < width; ++c) {
+        for (int r = 0; r < s; ++r) col[r] = m[r * width + c];
+        luSolve<0>(s, d, perm, &invDiag_[o], col, col + s);
+        for (int r = 0; r < s; ++r) m[r * width + c] = col[s + r];
+      }
+    };
+    solveColumns(lo, p);
+    solveColumns(g, n);
   }
 }
 
@@ -123,17 +130,19 @@ namespace {
 // solve, x_k −= G_k x_k+1; sizes fixed at compile time where they are a node's 3 or 4
 // (the loops unrolled: twice as fast as with sizes known at run time), else at run time.
 template <int S, int P>
-void forwardLevel(int s, int p, const double* lo, const double* lu, const int* perm, const double* invDiag, double* bk,
+void forwardLevel(int s, int p, const double* f, const double* lu, const int* perm, const double* invDiag, double* bk,
                   const double* wp) {
+  // D_k⁻¹ b_k does not depend on the previous level: only the product with F_k waits for
+  // it, so the chain from level to level is one small product long.
   constexpr int maxS = S ? S : 64;
   const int ns = S ? S : s, np = S ? P : p;
-  double tmp[maxS];
+  double c[maxS];
+  luSolve<S>(ns, lu, perm, invDiag, bk, c);
   for (int r = 0; r < ns; ++r) {
-    double v = bk[r];
-    for (int c = 0; c < np; ++c) v -= lo[r * np + c] * wp[c];
-    tmp[r] = v;
+    double v = c[r];
+    for (int j = 0; j < np; ++j) v -= f[r * np + j] * wp[j];
+    bk[r] = v;
   }
-  luSolve<S>(ns, lu, perm, invDiag, tmp, bk);
 }
 
 template <int S, int N>

@@ -2,11 +2,12 @@
 // search (docs/theory.md §T-7.3, (T-58)): the interior of a beam chain's iteration
 // matrix, a node's coordinates and the multipliers attached to them in one level.
 //
-//   D_0 = A_00,   D_k = A_kk − A_k,k−1 G_k−1,   G_k = D_k⁻¹ A_k,k+1,
+//   D_0 = A_00,   D_k = A_kk − A_k,k−1 G_k−1,   G_k = D_k⁻¹ A_k,k+1,   F_k = D_k⁻¹ A_k,k−1,
 //
-// with partial pivoting inside each D_k (its LU is stored) and none across levels. A
-// solve is w_k = D_k⁻¹ (b_k − A_k,k−1 w_k−1) forwards and x_k = w_k − G_k x_k+1
-// backwards: dense products of a few numbers each, no index arrays.
+// with partial pivoting inside each D_k (its LU is stored; F_k and G_k are solved through
+// it, never with an inverted block) and none across levels. A solve is
+// w_k = D_k⁻¹ b_k − F_k w_k−1 forwards and x_k = w_k − G_k x_k+1 backwards: dense products
+// of a few numbers each, no index arrays.
 #pragma once
 #include <vector>
 
@@ -36,7 +37,7 @@ class BlockTridiagonalLU {
   double solveCost() const { return static_cast<double>(values_.size()); }
 
  private:
-  // Level k holds, row-major and contiguous from base_[k]: A_k,k−1 (s × p), the LU of D_k
+  // Level k holds, row-major and contiguous from base_[k]: F_k (s × p), the LU of D_k
   // (s × s; its row order in perm_ and 1/U_rr in invDiag_ from start_[k]) and G_k (s × n),
   // with s, p, n the sizes of levels k, k − 1, k + 1.
   int size(int k) const { return k >= 0 && k < levels() ? sizes_[k] : 0; }

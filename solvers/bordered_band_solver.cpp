@@ -244,8 +244,8 @@ namespace {
 // LinearSolverKind::Auto: KLU for the first factorization of a pattern; then the
 // bordered blocks if the pattern has that shape (BorderedBandSolver::pays) and one of
 // their solves costs at most 1.5 times the entries of KLU's factors. Measured (bench
-// BM_LinearSolve): the blocks take 0.62–0.67 ns per multiply-add, KLU 1.37–1.45 ns per
-// factor entry, so the blocks win up to a ratio of about 2. Deterministic: the choice
+// BM_LinearSolve): the blocks take 0.52–0.57 ns per multiply-add, KLU 1.37–1.45 ns per
+// factor entry, so the blocks win up to a ratio of about 2.5. Deterministic: the choice
 // depends on the pattern and KLU's first factors only.
 class AutoLinearSolver final : public LinearSolver {
  public:

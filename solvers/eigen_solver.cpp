@@ -35,11 +35,15 @@ Eigen::VectorXcd multiply(const CscMatrix& A, const Eigen::VectorXcd& x) {
 }
 
 // Factorization of the shifted matrix P with the project's solver; a singular P means an
-// eigenvalue sits on the shift (theory §T-12.3).
+// eigenvalue sits on the shift (theory §T-12.3). `auto` means KLU here: a shift near an
+// eigenvalue makes P nearly singular on purpose, where pivoting over the whole matrix
+// keeps digits that pivoting inside the bordered solver's blocks loses (measured on the
+// travelling string at EA/EI = 1e14: 7.6e-5 against KLU's 4.1e-5 relative error of the
+// first frequency at v/c = 0.9, n = 256), and a few factorizations cost little here.
 class ShiftedFactor {
  public:
   ShiftedFactor(const Linearization& lin, double a, double b, LinearSolverKind kind, const std::string& what)
-      : solver_(makeLinearSolver(kind)) {
+      : solver_(makeLinearSolver(kind == LinearSolverKind::Auto ? LinearSolverKind::Klu : kind)) {
     const auto t0 = std::chrono::steady_clock::now();
     combine(lin, a, b, P_);
     try {

@@ -1,6 +1,7 @@
 #include "elements/loads/distributed_load.h"
 
 #include <algorithm>
+#include <map>
 
 #include "core/errors.h"
 
@@ -38,6 +39,7 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
   blocks_.clear();
   ends_.clear();
   elems_.clear();
+  std::map<int, double> fixed;  // coordinate → constant force of the material elements
   for (int e = e0_; e <= e1_; ++e) {
     const auto& el = beam_.element(e);
     const auto st = beam_.stretch(e);
@@ -46,13 +48,23 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
       x.idx[c] = beam_.index(el.a, c);
       x.idx[3 + c] = beam_.index(el.b, c);
     }
+    x.half = 0.5 * el.h;
+    if (st.ia < 0) {  // material element: nodal forces (h/2) f, no tangent
+      for (int i = 0; i < 6; ++i)
+        if (x.idx[i] >= 0) fixed[x.idx[i]] += x.half * f_[i % 3];
+      continue;
+    }
     x.idx[6] = st.ia;
     x.idx[7] = st.ib;
-    x.half = 0.5 * el.h;
-    x.inv_l0 = st.ia >= 0 ? 1.0 / st.l0 : 0.0;
+    x.inv_l0 = 1.0 / st.l0;
     elems_.push_back(x);
-    // Only stretched elements have a tangent (constant nodal forces otherwise).
-    if (st.ia >= 0) blocks_.push_back(pattern.addBlock(x.idx));
+    blocks_.push_back(pattern.addBlock(x.idx));
+  }
+  fixedIdx_.clear();
+  fixedForce_.clear();
+  for (const auto& [i, v] : fixed) {
+    fixedIdx_.push_back(i);
+    fixedForce_.push_back(v);
   }
   // Range ends strictly inside a sliding beam: the boundary terms.
   auto addEnd = [&](int e, bool atEnd) {
@@ -75,15 +87,9 @@ void DistributedLoad::addResidual(const Eval& ev, double* r) const {
   const double s = factor(ev);
   if (s == 0.0) return;
   const double* z = ev.z;
+  for (std::size_t i = 0; i < fixedIdx_.size(); ++i) r[fixedIdx_[i]] -= s * fixedForce_[i];
   for (const Elem& x : elems_) {
     const int* ix = x.idx.data();
-    if (ix[6] < 0) {  // material element: nodal forces (h/2) f
-      for (int c = 0; c < 3; ++c) {
-        r[ix[c]] -= s * x.half * f_[c];
-        r[ix[3 + c]] -= s * x.half * f_[c];
-      }
-      continue;
-    }
     double Q[8], re[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     for (int i = 0; i < 8; ++i) Q[i] = z[ix[i]];
     elementLoad(f_, x.half, x.inv_l0, s, Q, re);
@@ -104,7 +110,6 @@ void DistributedLoad::addJacobian(const Eval& ev, const JacobianCoefficients& jc
   std::fill(Je, Je + 64, 0.0);  // every element writes the same 24 entries; the rest stay 0
   std::size_t b = 0;
   for (const Elem& x : elems_) {
-    if (x.idx[6] < 0) continue;
     for (int c = 0; c < 3; ++c) {
       const double g = jc.k * s * x.half * f_[c] * x.inv_l0;
       for (int row : {c, 3 + c}) {

@@ -32,12 +32,16 @@ class DistributedLoad final : public Load {
     BlockId block;
   };
   struct Elem {
-    std::array<int, 8> idx;  ///< (q(6), X_{i+1}, X_i); the last two -1 for material elements
+    std::array<int, 8> idx;  ///< (q(6), X_{i+1}, X_i)
     double half;             ///< h/2
-    double inv_l0;           ///< 1/l0 (0 for material elements)
+    double inv_l0;           ///< 1/l0
   };
   const Beam2D& beam_;
-  std::vector<Elem> elems_;
+  std::vector<Elem> elems_;  ///< the stretched elements (their load depends on Q_e)
+  /// The material elements' load, constant nodal forces (h/2) f summed per coordinate:
+  /// r[fixedIdx_[i]] −= s · fixedForce_[i].
+  std::vector<int> fixedIdx_;
+  std::vector<double> fixedForce_;
   int e0_, e1_;
   double f_[3];  ///< beam-frame value
   std::vector<BlockId> blocks_;
