@@ -33,4 +33,35 @@ void forEachElement(int n, int width, std::vector<double>& buffer, Compute&& com
   }
 }
 
+/// As forEachElement, with `compute4(e0, out)` evaluating elements e0 … e0 + 3 together
+/// (e0 a multiple of 4; out holds their four results of `width` one after the other) and
+/// `compute` the remaining n mod 4. The results are scattered in element order, as by
+/// forEachElement. Precondition: width ≤ 64.
+template <class Compute4, class Compute, class Scatter>
+void forEachElement4(int n, int width, std::vector<double>& buffer, Compute4&& compute4, Compute&& compute,
+                     Scatter&& scatter) {
+  if (n < kParallelMinElements) {
+    double local[4 * 64];
+    int e = 0;
+    for (; e + 4 <= n; e += 4) {
+      compute4(e, local);
+      for (int i = 0; i < 4; ++i) scatter(e + i, local + i * width);
+    }
+    for (; e < n; ++e) {
+      compute(e, local);
+      scatter(e, local);
+    }
+    return;
+  }
+  constexpr int chunk = 4096;  // a multiple of 4: groups start at multiples of 4
+  buffer.resize(static_cast<std::size_t>(std::min(n, chunk)) * width);
+  for (int e0 = 0; e0 < n; e0 += chunk) {
+    const int m = std::min(chunk, n - e0), groups = m / 4;
+#pragma omp parallel for schedule(static)
+    for (int g = 0; g < groups; ++g) compute4(e0 + 4 * g, &buffer[static_cast<std::size_t>(4 * g) * width]);
+    for (int i = 4 * groups; i < m; ++i) compute(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
+    for (int i = 0; i < m; ++i) scatter(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
+  }
+}
+
 }  // namespace slidebeam

@@ -5,6 +5,7 @@
 #include "core/autodiff.h"
 #include "core/errors.h"
 #include "core/parallel.h"
+#include "core/simd_pack.h"
 #include "elements/beam_kernels.h"
 
 namespace slidebeam {
@@ -81,8 +82,29 @@ bool BeamGE2D::addResidualScale(const Eval& ev, double* scale) const {
 }
 
 void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) const {
-  forEachElement(
+  forEachElement4(
       numElements(), 6, buffer_,
+      [&](int e0, double* out) {  // four elements in the lanes of Pack4 (core/simd_pack.h)
+        Pack4 q[6], qdd[6], re[6], h, beta, cb, sb;
+        for (int i = 0; i < 4; ++i) {
+          const int e = e0 + i;
+          const int* ia = &nodeIdx_[3 * elements_[e].a];
+          const int* ib = &nodeIdx_[3 * elements_[e].b];
+          for (int c = 0; c < 3; ++c) {
+            q[c][i] = ev.z[ia[c]];
+            q[3 + c][i] = ev.z[ib[c]];
+            qdd[c][i] = ev.zdd[ia[c]];
+            qdd[3 + c][i] = ev.zdd[ib[c]];
+          }
+          h[i] = elements_[e].h;
+          beta[i] = beta_[e];
+          cb[i] = cb_[e];
+          sb[i] = sb_[e];
+        }
+        kernels::geResidual(section_, h, beta, cb, sb, irho_, q, qdd, re);
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 6; ++j) out[6 * i + j] = re[j][i];
+      },
       [&](int e, double* re) {
         double q[6], qdd[6];
         gather(e, ev.z, q);

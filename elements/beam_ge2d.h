@@ -50,10 +50,10 @@ namespace kernels {
 
 /// Residual of one BeamGE2D element: consistent mass (exact 2-point Gauss) times
 /// accelerations plus internal forces; q = (u1, u2, θ) at nodes a and b.
-template <class S>
-void geResidual(const BeamSection& p, double h, double beta, double cb, double sb, const double* irho, const S* q,
-                const S* qdd, S* r) {
-  const double m[4] = {h / 3.0, h / 6.0, h / 6.0, h / 3.0};
+/// D: double, or Pack4 with the data of four elements (lane i = element e0 + i).
+template <class S, class D>
+void geResidual(const BeamSection& p, D h, D beta, D cb, D sb, const double* irho, const S* q, const S* qdd, S* r) {
+  const D m[4] = {h / 3.0, h / 6.0, h / 6.0, h / 3.0};
   kronAdd(m, irho, 1.0, qdd, r);
   S f[6], W, lW;
   internalForces(p, h, beta, cb, sb, q, S(1.0), f, W, lW);

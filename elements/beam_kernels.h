@@ -18,21 +18,22 @@ namespace slidebeam::kernels {
 /// Strains (T-2): r0' = e_β + J Δu/h, ε = t1·r0' − 1, γ = t2·r0', κ = J Δθ/h with
 /// t1 = (cos φ, sin φ), φ = β + θ_mid. Energy W = ½ (h/J) (EA ε² + GA γ² + EI κ²).
 /// Outputs: f = ∂W/∂q (6), W, and lW = l·∂W/∂l (T-14), so that ∂W/∂X_{i+1} = lW/l.
-template <class S>
-inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta, double cb, double sb, const S* q,
-                                 const S& J, const S& hl, S* f, S& W, S& lW);
+/// S is the scalar of the unknowns (double, an AD type, or Pack4 for four elements at
+/// once); H and B those of the element's data (double, or Pack4 with a lane per element).
+template <class S, class H, class B>
+inline void internalForcesScaled(const BeamSection& p, H inv_h, B beta, B cb, B sb, const S* q, const S& J,
+                                 const S& hl, S* f, S& W, S& lW);
 
-template <class S>
-void internalForces(const BeamSection& p, double h, double beta, double cb, double sb, const S* q, const S& J, S* f,
-                    S& W, S& lW) {
-  internalForcesScaled(p, 1.0 / h, beta, cb, sb, q, J, S(h / J), f, W, lW);
+template <class S, class H, class B>
+void internalForces(const BeamSection& p, H h, B beta, B cb, B sb, const S* q, const S& J, S* f, S& W, S& lW) {
+  internalForcesScaled(p, H(1.0 / h), beta, cb, sb, q, J, S(h / J), f, W, lW);
 }
 
 /// The same with 1/h and the current element length hl = h/J precomputed (the hot path
 /// avoids divisions).
-template <class S>
-inline void internalForcesScaled(const BeamSection& p, double inv_h, double beta, double cb, double sb, const S* q,
-                                 const S& J, const S& hl, S* f, S& W, S& lW) {
+template <class S, class H, class B>
+inline void internalForcesScaled(const BeamSection& p, H inv_h, B beta, B cb, B sb, const S* q, const S& J,
+                                 const S& hl, S* f, S& W, S& lW) {
   const S Jh = J * inv_h;
   const S g0 = Jh * (q[3] - q[0]), g1 = Jh * (q[4] - q[1]);  // ∂u/∂X
   const S kap = Jh * (q[5] - q[2]);
@@ -71,8 +72,8 @@ void sectionForces(const BeamSection& p, double h, double beta, double cb, doubl
 
 /// y += α (A ⊗ Iρ) x for a 2×2 nodal matrix A (row-major) and Iρ = diag(ρA, ρA, ρI):
 /// every constant element matrix of a linear element has this Kronecker form.
-template <class S, class T>
-inline void kronAdd(const double* A, const double* irho, const T& alpha, const S* x, S* y) {
+template <class S, class T, class M>
+inline void kronAdd(const M* A, const double* irho, const T& alpha, const S* x, S* y) {
   for (int c = 0; c < 3; ++c) {
     y[c] += alpha * irho[c] * (A[0] * x[c] + A[1] * x[3 + c]);
     y[3 + c] += alpha * irho[c] * (A[2] * x[c] + A[3] * x[3 + c]);

@@ -149,8 +149,22 @@ bool SlidingBeam2D::addResidualScale(const Eval& ev, double* scale) const {
 }
 
 void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) const {
-  forEachElement(
+  forEachElement4(
       numElements(), 8, buffer_,
+      [&](int e0, double* out) {  // four elements in the lanes of Pack4 (core/simd_pack.h)
+        Pack4 Q[8], Qd[8], Qdd[8], re[8];
+        for (int i = 0; i < 4; ++i) {
+          const auto& ix = elemIdx_[e0 + i];
+          for (int j = 0; j < 8; ++j) {
+            Q[j][i] = ev.z[ix[j]];
+            Qd[j][i] = ev.zd[ix[j]];
+            Qdd[j][i] = ev.zdd[ix[j]];
+          }
+        }
+        kernels::slidingResidual(consts4_[e0 / 4], section_, irho_, Q, Qd, Qdd, re, omit_);
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 8; ++j) out[8 * i + j] = re[j][i];
+      },
       [&](int e, double* re) {
         double Q[8], Qd[8], Qdd[8];
         gather8(e, ev.z, Q);

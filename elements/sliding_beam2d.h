@@ -157,6 +157,7 @@ class SlidingBeam2D final : public Beam2D {
   }
   std::vector<Domain> domains_;
   std::vector<SlidingElementConstants> consts_;
+  std::vector<SlidingConstantsOf<Pack4>> consts4_;  // consts_ by groups of four (forEachElement4)
   std::vector<double> X0_;
   std::vector<std::optional<double>> Xd0_;
   std::vector<BoundaryMode> mode_;

@@ -54,6 +54,8 @@ void SlidingBeam2D::layOut(const std::vector<double>& b, const std::vector<int>&
       elements_.push_back({e, e + 1, consts_.back().h, d});
     }
   }
+  consts4_.clear();
+  for (std::size_t e = 0; e + 4 <= consts_.size(); e += 4) consts4_.push_back(packConstants(&consts_[e]));
 }
 
 std::vector<int> SlidingBeam2D::balancedCounts(const std::vector<double>& lengths,

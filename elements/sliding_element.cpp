@@ -28,4 +28,23 @@ SlidingElementConstants SlidingElementConstants::make(double xa, double xb, doub
   return E;
 }
 
+SlidingConstantsOf<Pack4> packConstants(const SlidingElementConstants* first) {
+  SlidingConstantsOf<Pack4> p;
+  for (int i = 0; i < 4; ++i) {
+    const SlidingElementConstants& E = first[i];
+    p.h[i] = E.h;
+    p.l0[i] = E.l0;
+    p.inv_h[i] = E.inv_h;
+    p.inv_l0[i] = E.inv_l0;
+    for (int j = 0; j < 2; ++j) {
+      p.pv[j][i] = E.pv[j];
+      p.pw[j][i] = E.pw[j];
+    }
+    p.cr[i] = E.cr;
+    p.cs[i] = E.cs;
+    p.ct[i] = E.ct;
+  }
+  return p;
+}
+
 }  // namespace slidebeam

@@ -1,6 +1,7 @@
 // The sliding-beam element of docs/theory.md §T-3–T-4: a two-node element of domain i in
 // the stretched coordinate ξ, with augmented coordinates Q_e = (q, a = X_{i+1}, b = X_i).
 #pragma once
+#include "core/simd_pack.h"
 #include "elements/beam_kernels.h"
 
 namespace slidebeam {
@@ -13,16 +14,23 @@ namespace slidebeam {
 ///   R, S, T = c_{r,s,t} (n' n'ᵀ) ⊗ Iρ,  c_r = ∫ (ξ_i − ξ)², c_s = ∫ (ξ_i − ξ)(ξ_{i+1} − ξ), c_t = ∫ (ξ_{i+1} − ξ)²
 /// (integrated exactly by 2-point Gauss once at set-up). So V q = p_v ⊗ Iρ g with the
 /// element slope g = Δq/h, and qᵀRq = c_r gᵀ Iρ g: a residual costs O(1) per component.
-struct SlidingElementConstants {
-  double h = 0;   ///< element ξ-length [m]
-  double l0 = 0;  ///< domain reference length ξ_{i+1} − ξ_i [m]
-  double inv_h = 0, inv_l0 = 0;
-  double pv[2], pw[2];
-  double cr = 0, cs = 0, ct = 0;
+/// T = double for one element, Pack4 for four (lane i = element e0 + i).
+template <class T>
+struct SlidingConstantsOf {
+  T h = 0;   ///< element ξ-length [m]
+  T l0 = 0;  ///< domain reference length ξ_{i+1} − ξ_i [m]
+  T inv_h = 0, inv_l0 = 0;
+  T pv[2] = {0, 0}, pw[2] = {0, 0};
+  T cr = 0, cs = 0, ct = 0;
+};
 
+struct SlidingElementConstants : SlidingConstantsOf<double> {
   /// Element [xa, xb] inside domain [xi_i, xi_i1].
   static SlidingElementConstants make(double xa, double xb, double xi_i, double xi_i1);
 };
+
+/// The constants of elements first[0..3] as the lanes of one SlidingConstantsOf<Pack4>.
+SlidingConstantsOf<Pack4> packConstants(const SlidingElementConstants* first);
 
 /// Transport terms that tests may switch off, to show that the tests would catch
 /// their loss (ablation only; never set in production models).
@@ -37,14 +45,14 @@ namespace kernels {
 /// r_b), including internal forces. Q = (q(6), a, b) with rates and accelerations.
 /// Written with the factored constants: per component c, g_c = Δq_c/h, ġ_c = Δq̇_c/h and
 /// the nodal projections P_v(x) = p_v·x, P_w(x) = p_w·x.
-template <class S>
-void slidingResidual(const SlidingElementConstants& E, const BeamSection& p, const double* irho, const S* Q,
-                     const S* Qd, const S* Qdd, S* r, unsigned omit = 0) {
+template <class S, class C>
+void slidingResidual(const C& E, const BeamSection& p, const double* irho, const S* Q, const S* Qd, const S* Qdd, S* r,
+                     unsigned omit = 0) {
   const S* q = Q;
   const S* qd = Qd;
   const S* qdd = Qdd;
   const S &a = Q[6], &b = Q[7], &ad = Qd[6], &bd = Qd[7], &add = Qdd[6], &bdd = Qdd[7];
-  const double l0 = E.l0, h = E.h, nb = E.inv_h, inv_l0 = E.inv_l0;  // n' = (−nb, nb)
+  const auto l0 = E.l0, h = E.h, nb = E.inv_h, inv_l0 = E.inv_l0;  // n' = (−nb, nb)
   const S l = a - b, ld = ad - bd;
   const S inv_l = 1.0 / l;  // the only division
   const S inv_l0l = inv_l0 * inv_l;

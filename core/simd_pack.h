@@ -1,0 +1,66 @@
+// Four doubles processed together (docs/theory.md §T-7.4): the scalar type with which the
+// element kernels, templated on their scalar, evaluate four elements at once. Lane i
+// holds element e0 + i; every operation is lane-wise, so each lane computes exactly what
+// the double kernel computes for its element (the same operations in the same order;
+// results differ only where the compiler contracts a multiply-add differently).
+//
+// GCC's vector extension: with AVX2 one instruction per operation, without it two SSE2
+// instructions (correct on every x86-64).
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include "core/sin_cos.h"
+
+namespace slidebeam {
+
+struct Pack4 {
+  using V = double __attribute__((vector_size(32)));
+  V v;
+
+  Pack4() : v{0.0, 0.0, 0.0, 0.0} {}
+  Pack4(double x) : v{x, x, x, x} {}  // NOLINT: implicit, as a double promotes in mixed arithmetic
+  explicit Pack4(V x) : v(x) {}
+  double operator[](int i) const { return v[i]; }
+  double& operator[](int i) { return v[i]; }
+
+  Pack4& operator+=(const Pack4& o) {
+    v += o.v;
+    return *this;
+  }
+  Pack4& operator-=(const Pack4& o) {
+    v -= o.v;
+    return *this;
+  }
+  Pack4& operator*=(const Pack4& o) {
+    v *= o.v;
+    return *this;
+  }
+};
+
+inline Pack4 operator+(const Pack4& a, const Pack4& b) { return Pack4(a.v + b.v); }
+inline Pack4 operator-(const Pack4& a, const Pack4& b) { return Pack4(a.v - b.v); }
+inline Pack4 operator*(const Pack4& a, const Pack4& b) { return Pack4(a.v * b.v); }
+inline Pack4 operator/(const Pack4& a, const Pack4& b) { return Pack4(a.v / b.v); }
+inline Pack4 operator-(const Pack4& a) { return Pack4(-a.v); }
+
+/// Lane-wise (T-64). When a lane lies outside the reduction range (or is not finite),
+/// all four go through the scalar sinCos, which then calls the C library for that lane.
+inline void sinCos(const Pack4& x, Pack4& s, Pack4& c) {
+  using I = std::int64_t __attribute__((vector_size(32)));
+  const Pack4::V ax = x.v < 0 ? -x.v : x.v;  // comparison masks: all ones where true
+  const I inRange = ax <= kSinCosRange;
+  if (!(inRange[0] && inRange[1] && inRange[2] && inRange[3])) {
+    for (int i = 0; i < 4; ++i) sinCos(x.v[i], s.v[i], c.v[i]);
+    return;
+  }
+  Pack4::V q, sr, cr;
+  detail::sinCosReduced(x.v, q, sr, cr);
+  const I n = __builtin_convertvector(q, I) & 3;
+  const I odd = (n & 1) != 0, negS = (n & 2) != 0, negC = ((n + 1) & 2) != 0;
+  const Pack4::V a = odd ? cr : sr, b = odd ? sr : cr;
+  s.v = negS ? -a : a;
+  c.v = negC ? -b : b;
+}
+
+}  // namespace slidebeam
