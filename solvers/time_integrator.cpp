@@ -14,8 +14,15 @@ namespace slidebeam {
 class TimeIntegrator::StepProblem final : public NonlinearProblem {
  public:
   StepProblem(System& sys, const State& s0, const Eigen::VectorXd& a0, double h, double am, double af, double beta,
-              double gamma, State& work)
-      : sys_(sys), nf_(sys.dofs().nFree()), nu_(sys.nUnknowns()), x_(work) {
+              double gamma, State& work, StepBuffers& buffers)
+      : sys_(sys),
+        nf_(sys.dofs().nFree()),
+        nu_(sys.nUnknowns()),
+        x_(work),
+        p_(buffers.p),
+        bv_(buffers.bv),
+        bq_(buffers.bq),
+        full_(buffers.full) {
     x_ = s0;  // same sizes every step: no allocation after the first
     x_.t = s0.t + h;
     sys_.applyDriven(x_);
@@ -25,36 +32,31 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
     cq_ = (1.0 - am) / (1.0 - af);
     kd_ = gamma / (beta * h);
     km_ = (1.0 - am) / ((1.0 - af) * beta * h * h);
-    p_.resize(nf_);
-    bv_.resize(nf_);
-    bq_.resize(nf_);
-    for (int i = 0; i < nf_; ++i) {
-      p_[i] = s0.z[i] + h * s0.zd[i] + h * h * (0.5 - beta) * a0[i];
-      bv_[i] = s0.zd[i] + h * (1.0 - gamma) * a0[i];
-      bq_[i] = (am * a0[i] - af * s0.zdd[i]) / (1.0 - af);
-    }
+    // Array expressions (vectorized; as loops over Eigen vectors, which may alias for all
+    // the compiler knows, they ran one entry at a time with a division each).
+    const auto z = s0.z.head(nf_).array(), zd = s0.zd.head(nf_).array(), zdd = s0.zdd.head(nf_).array();
+    const auto a = a0.head(nf_).array();
+    p_ = z + h * zd + (h * h * (0.5 - beta)) * a;
+    bv_ = zd + (h * (1.0 - gamma)) * a;
+    bq_ = (am * a - af * zdd) * (1.0 / (1.0 - af));
     guessA_ = &a0;
   }
   int size() const override { return nu_; }
   int numCoordinates() const override { return nf_; }
 
   void setState(const Eigen::VectorXd& x) {
-    for (int i = 0; i < nf_; ++i) {
-      const double a = (x[i] - p_[i]) * ca_;
-      x_.z[i] = x[i];
-      x_.zd[i] = bv_[i] + cv_ * a;
-      x_.zdd[i] = cq_ * a + bq_[i];
-    }
-    for (int i = nf_; i < nu_; ++i) x_.z[i] = scale_ * x[i];
+    const auto a = (x.head(nf_).array() - p_) * ca_;  // an expression, evaluated per entry
+    x_.z.head(nf_) = x.head(nf_);
+    x_.zd.head(nf_).array() = bv_ + cv_ * a;
+    x_.zdd.head(nf_).array() = cq_ * a + bq_;
+    x_.z.segment(nf_, nu_ - nf_) = scale_ * x.segment(nf_, nu_ - nf_);
   }
   /// Pseudo-accelerations a_{n+1} of the current iterate.
-  void pseudoAcceleration(Eigen::VectorXd& a) const {
-    for (int i = 0; i < nf_; ++i) a[i] = (x_.z[i] - p_[i]) * ca_;
-  }
+  void pseudoAcceleration(Eigen::VectorXd& a) const { a.head(nf_) = ((x_.z.head(nf_).array() - p_) * ca_).matrix(); }
   /// Predictor (T-56): a_{n+1} = c a_n, q = p + c h²β a_n, c ∈ [−1, 1]; multipliers held.
   void initialGuess(double c, Eigen::VectorXd& x) const {
     x.resize(nu_);
-    for (int i = 0; i < nf_; ++i) x[i] = p_[i] + c * (*guessA_)[i] / ca_;
+    x.head(nf_) = (p_ + c * guessA_->head(nf_).array() / ca_).matrix();
     for (int i = nf_; i < nu_; ++i) x[i] = x_.z[i] / scale_;
   }
   /// The weight c of (T-56) for the next step: 1 (extrapolate a_n) when the least-squares
@@ -62,11 +64,8 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   /// the increment norm (T-35), is ≥ 0, else −1 (a_n pointed the wrong way).
   double bestPredictorWeight(const Eigen::VectorXd& x, const NewtonOptions& o) const {
     // The weight's denominator Σ w²d² is positive: its sign is that of the numerator.
-    double num = 0;
-    for (int i = 0; i < nf_; ++i) {
-      const double w = toleratedError(o, x[i]);
-      num += (x[i] - p_[i]) * (*guessA_)[i] / (w * w);
-    }
+    const auto w = o.atol + o.rtol * x.head(nf_).array().abs();  // toleratedError, per entry
+    const double num = ((x.head(nf_).array() - p_) * guessA_->head(nf_).array() / (w * w)).sum();
     return num >= 0 ? 1.0 : -1.0;
   }
   void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
@@ -103,9 +102,9 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   int nf_, nu_;
   State& x_;
   double scale_, ca_, cv_, cq_, kd_, km_;
-  Eigen::VectorXd p_, bv_, bq_;
+  Eigen::ArrayXd &p_, &bv_, &bq_;
   const Eigen::VectorXd* guessA_;
-  Eigen::VectorXd full_;
+  Eigen::VectorXd& full_;
   CscMatrix J_;
 };
 
@@ -142,7 +141,7 @@ void TimeIntegrator::tryStep(State& s, double h) {
     newton_.invalidate();  // the iteration matrix depends on h
     hCurrent_ = h;
   }
-  StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_, work_);
+  StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_, work_, buffers_);
   Eigen::VectorXd& x = guess_;
   p.initialGuess(predictorWeight_, x);
   try {
@@ -166,7 +165,9 @@ void TimeIntegrator::tryStep(State& s, double h) {
   predictorWeight_ = p.bestPredictorWeight(x, opt_.newton);
   p.setState(x);
   State& n = p.state();
-  if (!n.z.allFinite() || !n.zd.allFinite() || !n.zdd.allFinite()) {
+  // 0·x is NaN for NaN and ±Inf: one vectorized sum per vector (allFinite branched per entry).
+  auto finite = [](const Eigen::VectorXd& v) { return (0.0 * v.array()).sum() == 0.0; };
+  if (!finite(n.z) || !finite(n.zd) || !finite(n.zdd)) {
     throw ConvergenceError("the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h), {}, s.t + h);
   }
   p.pseudoAcceleration(acc_);

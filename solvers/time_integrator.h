@@ -65,6 +65,12 @@ class TimeIntegrator {
 
  private:
   class StepProblem;
+  /// The per-step vectors of a StepProblem, kept from step to step (no allocation after
+  /// the first step).
+  struct StepBuffers {
+    Eigen::ArrayXd p, bv, bq;
+    Eigen::VectorXd full;
+  };
   /// One step of size h; throws ConvergenceError (s unchanged then) when Newton fails.
   void tryStep(State& s, double h);
   void advance(State& s, double h, int depth);
@@ -74,6 +80,7 @@ class TimeIntegrator {
   Eigen::VectorXd acc_;                                   // pseudo-accelerations a_n of the free coordinates
   double predictorWeight_ = -1.0;                         // c of the predictor (T-56), from the last step
   State work_;                                            // the state being iterated on (kept to avoid allocations)
+  StepBuffers buffers_;
   std::vector<std::pair<State, Eigen::VectorXd>> saved_;  // start of the step at each halving depth, with a_n
   Eigen::VectorXd guess_;
   NewtonSolver newton_;
