@@ -21,6 +21,14 @@ struct Pack4 {
   Pack4() : v{0.0, 0.0, 0.0, 0.0} {}
   Pack4(double x) : v{x, x, x, x} {}  // NOLINT: implicit, as a double promotes in mixed arithmetic
   explicit Pack4(V x) : v(x) {}
+  /// Lanes from four values: built in registers (setting lanes one by one in memory and
+  /// then loading the vector stalls on store forwarding).
+  Pack4(double a, double b, double c, double d) : v{a, b, c, d} {}
+  /// Lane i = p[idx[i][j]]: entry j of four elements' index arrays.
+  template <class Index>
+  static Pack4 gather(const double* p, const Index* const idx[4], int j) {
+    return Pack4(p[idx[0][j]], p[idx[1][j]], p[idx[2][j]], p[idx[3][j]]);
+  }
   double operator[](int i) const { return v[i]; }
   double& operator[](int i) { return v[i]; }
 

@@ -85,22 +85,21 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
   forEachElement4(
       numElements(), 6, buffer_,
       [&](int e0, double* out) {  // four elements in the lanes of Pack4 (core/simd_pack.h)
-        Pack4 q[6], qdd[6], re[6], h, beta, cb, sb;
-        for (int i = 0; i < 4; ++i) {
-          const int e = e0 + i;
-          const int* ia = &nodeIdx_[3 * elements_[e].a];
-          const int* ib = &nodeIdx_[3 * elements_[e].b];
+        Pack4 q[6], qdd[6], re[6];
+        int idx[4][6];
+        for (int i = 0; i < 4; ++i)
           for (int c = 0; c < 3; ++c) {
-            q[c][i] = ev.z[ia[c]];
-            q[3 + c][i] = ev.z[ib[c]];
-            qdd[c][i] = ev.zdd[ia[c]];
-            qdd[3 + c][i] = ev.zdd[ib[c]];
+            idx[i][c] = nodeIdx_[3 * elements_[e0 + i].a + c];
+            idx[i][3 + c] = nodeIdx_[3 * elements_[e0 + i].b + c];
           }
-          h[i] = elements_[e].h;
-          beta[i] = beta_[e];
-          cb[i] = cb_[e];
-          sb[i] = sb_[e];
+        const int* ix[4] = {idx[0], idx[1], idx[2], idx[3]};
+        for (int j = 0; j < 6; ++j) {
+          q[j] = Pack4::gather(ev.z, ix, j);
+          qdd[j] = Pack4::gather(ev.zdd, ix, j);
         }
+        const auto lanes = [&](const std::vector<double>& v) { return Pack4(v[e0], v[e0 + 1], v[e0 + 2], v[e0 + 3]); };
+        const Pack4 h(elements_[e0].h, elements_[e0 + 1].h, elements_[e0 + 2].h, elements_[e0 + 3].h);
+        const Pack4 beta = lanes(beta_), cb = lanes(cb_), sb = lanes(sb_);
         kernels::geResidual(section_, h, beta, cb, sb, irho_, q, qdd, re);
         for (int i = 0; i < 4; ++i)
           for (int j = 0; j < 6; ++j) out[6 * i + j] = re[j][i];

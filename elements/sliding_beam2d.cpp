@@ -153,13 +153,12 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
       numElements(), 8, buffer_,
       [&](int e0, double* out) {  // four elements in the lanes of Pack4 (core/simd_pack.h)
         Pack4 Q[8], Qd[8], Qdd[8], re[8];
-        for (int i = 0; i < 4; ++i) {
-          const auto& ix = elemIdx_[e0 + i];
-          for (int j = 0; j < 8; ++j) {
-            Q[j][i] = ev.z[ix[j]];
-            Qd[j][i] = ev.zd[ix[j]];
-            Qdd[j][i] = ev.zdd[ix[j]];
-          }
+        const int* ix[4] = {elemIdx_[e0].data(), elemIdx_[e0 + 1].data(), elemIdx_[e0 + 2].data(),
+                            elemIdx_[e0 + 3].data()};
+        for (int j = 0; j < 8; ++j) {
+          Q[j] = Pack4::gather(ev.z, ix, j);
+          Qd[j] = Pack4::gather(ev.zd, ix, j);
+          Qdd[j] = Pack4::gather(ev.zdd, ix, j);
         }
         kernels::slidingResidual(consts4_[e0 / 4], section_, irho_, Q, Qd, Qdd, re, omit_);
         for (int i = 0; i < 4; ++i)
