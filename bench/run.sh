@@ -27,11 +27,19 @@ for b in k["benchmarks"]:
         print(f"| {b['name']} {b.get('label','')} | {b['real_time']:.1f} {b['time_unit']} | |")
 print("\n| Newton iteration | elements | unknowns | nnz(A) | nnz(L+U) | time | per 1000 elements |\n|---|---|---|---|---|---|---|")
 for b in n["benchmarks"]:
+    if b["name"].startswith("BM_Linear"):
+        continue
     if "elements" in b:
         print(f"| {b['name'].split('/')[0]} | {int(b['elements'])} | {int(b.get('unknowns', 0)) or ''} | {int(b.get('nnz_A', 0)) or ''} | "
               f"{int(b.get('nnz_LU', 0)) or ''} | {b['real_time']:.0f} µs | {b['us_per_1000_elements']*1e6:.0f} µs |")
     else:
         print(f"| {b['name']} | | | | | {b['real_time']:.1f} µs | |")
+print("\n| linear solver (one solve / one numeric factorization) | model | elements | unknowns | solver | factor entries | time |\n|---|---|---|---|---|---|---|")
+for b in n["benchmarks"]:
+    if b["name"].startswith("BM_Linear"):
+        name, el, kind, model = b["name"].split("/")[:4]
+        print(f"| {name} | {('spaghetti (sliding beam)', 'cantilever (BeamGE2D)')[int(model)]} | {el} | {int(b['unknowns'])} | "
+              f"{('KLU', 'bordered blocks')[int(kind)]} | {int(b['nnz_LU'])} | {b['real_time']:.1f} µs |")
 print("\n| run | solver time | steps | Newton/step | Jacobian updates | µs/step |\n|---|---|---|---|---|---|")
 for b in r["benchmarks"]:
     if b.get("error_occurred"):
