@@ -1,7 +1,8 @@
 // One Newton iteration of a time step as a function of the element count: the guided
 // sliding beam of the spaghetti (1/6 of the elements inside the guide) with a full
 // iteration (residual, iteration matrix, numeric factorization, solve) and the modified
-// iteration (residual and solve with the kept factorization).
+// iteration (residual and solve with the kept factorization), with the default linear
+// solver (auto: the bordered blocks from the first factorization on).
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_support.h"
@@ -16,7 +17,7 @@ struct Setup {
   std::unique_ptr<LinearSolver> lin;
   Eigen::VectorXd r;
   // The guided sliding beam of the spaghetti with n elements.
-  explicit Setup(int n, LinearSolverKind kind = LinearSolverKind::Klu)
+  explicit Setup(int n, LinearSolverKind kind = LinearSolverKind::Auto)
       : Setup(load("models/paper/sliding_spaghetti_static.xml",
                    {{"n_in", std::to_string(n / 6)}, {"n_out", std::to_string(n - n / 6)}}),
               kind) {}

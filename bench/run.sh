@@ -42,11 +42,19 @@ for b in n["benchmarks"]:
               f"{('KLU', 'bordered blocks')[int(kind)]} | {int(b['nnz_LU'])} | {b['real_time']:.1f} µs |")
 print("\n| run | solver time | steps | Newton/step | Jacobian updates | µs/step |\n|---|---|---|---|---|---|")
 for b in r["benchmarks"]:
+    if "steps" not in b and not b.get("error_occurred"):
+        continue  # not a run of steps (the topology event below)
     if b.get("error_occurred"):
         print(f"| {b['name']} | ERROR: {b.get('error_message')} | | | | |")
         continue
     print(f"| {b['name'].replace('/iterations:1','').replace('/iterations:3','').replace('/manual_time','')} | "
           f"{b['real_time']:.1f} ms | {int(b['steps'])} | {b['newton_per_step']:.2f} | {int(b['jacobians'])} | {b['us_per_step']:.1f} |")
+ev = [b for b in r["benchmarks"] if "adapt_ms" in b]
+if ev:
+    print("\n| topology event | elements | adapt | restart | one step | event in steps |\n|---|---|---|---|---|---|")
+    for b in ev:
+        print(f"| {b['name'].split('/')[0]} | {int(b['elements'])} | {b['adapt_ms']:.1f} ms | {b['restart_ms']:.1f} ms | "
+              f"{b['step_ms']:.2f} ms | {b['event_in_steps']:.1f} |")
 sp = [b for b in r["benchmarks"] if b["name"].startswith("BM_SpaghettiTimePerStep")]
 if len(sp) >= 2:
     import math
