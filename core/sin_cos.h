@@ -10,9 +10,9 @@
 // at x ≈ q π/2 (where the library reduces with π to hundreds of bits). Beyond the range,
 // and for ±∞ and NaN, it calls the C library.
 #pragma once
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
-#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace slidebeam {
@@ -32,8 +32,7 @@ inline void sinCosReduced(const V& x, V& q, V& sr, V& cr) {
   constexpr double twoOverPi = 0.63661977236758134308, round = 6755399441055744.0;
   q = (x * twoOverPi + round) - round;
   // π/2 = P1 + P2 + P3 with P1 and P2 of few significant bits (Cephes' π/4 parts, doubled).
-  constexpr double P1 = 1.57079625129699707031, P2 = 7.54978941586159635335e-8,
-                   P3 = 5.39030285815811905290e-15;
+  constexpr double P1 = 1.57079625129699707031, P2 = 7.54978941586159635335e-8, P3 = 5.39030285815811905290e-15;
   const V r = ((x - q * P1) - q * P2) - q * P3, z = r * r;
   sr = r + r * z *
                (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z + 2.75573136213857245213e-6) * z -

@@ -21,8 +21,8 @@ namespace slidebeam::kernels {
 /// S is the scalar of the unknowns (double, an AD type, or Pack4 for four elements at
 /// once); H and B those of the element's data (double, or Pack4 with a lane per element).
 template <class S, class H, class B>
-inline void internalForcesScaled(const BeamSection& p, H inv_h, B beta, B cb, B sb, const S* q, const S& J,
-                                 const S& hl, S* f, S& W, S& lW);
+inline void internalForcesScaled(const BeamSection& p, H inv_h, B beta, B cb, B sb, const S* q, const S& J, const S& hl,
+                                 S* f, S& W, S& lW);
 
 template <class S, class H, class B>
 void internalForces(const BeamSection& p, H h, B beta, B cb, B sb, const S* q, const S& J, S* f, S& W, S& lW) {
@@ -32,8 +32,8 @@ void internalForces(const BeamSection& p, H h, B beta, B cb, B sb, const S* q, c
 /// The same with 1/h and the current element length hl = h/J precomputed (the hot path
 /// avoids divisions).
 template <class S, class H, class B>
-inline void internalForcesScaled(const BeamSection& p, H inv_h, B beta, B cb, B sb, const S* q, const S& J,
-                                 const S& hl, S* f, S& W, S& lW) {
+inline void internalForcesScaled(const BeamSection& p, H inv_h, B beta, B cb, B sb, const S* q, const S& J, const S& hl,
+                                 S* f, S& W, S& lW) {
   const S Jh = J * inv_h;
   const S g0 = Jh * (q[3] - q[0]), g1 = Jh * (q[4] - q[1]);  // ∂u/∂X
   const S kap = Jh * (q[5] - q[2]);

@@ -98,7 +98,8 @@ struct BorderedBandSolver::Ordering {
       const int last = level[reached.back()];
       levelSizes.resize(last + 1, 0);
       std::vector<std::vector<int>> byLevel(last + 1 - levels);
-      for (int v : reached) byLevel[level[v] - levels].insert(byLevel[level[v] - levels].end(), carried[v].begin(), carried[v].end());
+      for (int v : reached)
+        byLevel[level[v] - levels].insert(byLevel[level[v] - levels].end(), carried[v].begin(), carried[v].end());
       for (auto& members : byLevel) {
         levelSizes[levels++] = static_cast<int>(members.size());
         interior.insert(interior.end(), members.begin(), members.end());

@@ -77,9 +77,9 @@ class TimeIntegrator {
   System& sys_;
   IntegratorOptions opt_;
   double am_ = 0, af_ = 0, beta_ = 0.25, gamma_ = 0.5;
-  Eigen::VectorXd acc_;                                   // pseudo-accelerations a_n of the free coordinates
-  double predictorWeight_ = -1.0;                         // c of the predictor (T-56), from the last step
-  State work_;                                            // the state being iterated on (kept to avoid allocations)
+  Eigen::VectorXd acc_;            // pseudo-accelerations a_n of the free coordinates
+  double predictorWeight_ = -1.0;  // c of the predictor (T-56), from the last step
+  State work_;                     // the state being iterated on (kept to avoid allocations)
   StepBuffers buffers_;
   std::vector<std::pair<State, Eigen::VectorXd>> saved_;  // start of the step at each halving depth, with a_n
   Eigen::VectorXd guess_;

@@ -112,8 +112,9 @@ TEST(BorderedBandSolver, SolvesStiffIndefiniteBeamMatricesBackwardStably) {
     ASSERT_FALSE(s.fellBack()) << sigma;
     Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0), x = b;
     s.solve(x.data());
-    const double backward = (A * x - b).cwiseAbs().maxCoeff() /
-                            (A.cwiseAbs().rowwise().sum().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
+    const double backward =
+        (A * x - b).cwiseAbs().maxCoeff() /
+        (A.cwiseAbs().rowwise().sum().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
     EXPECT_LT(backward, 1e-15) << "sigma " << sigma;
     EXPECT_EQ(s.determinantSign(), A.partialPivLu().determinant() < 0 ? -1 : 1) << sigma;
   }
