@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/autodiff.h"
+#include "core/dual.h"
 #include "core/errors.h"
 #include "core/parallel.h"
 #include "core/simd_pack.h"
@@ -130,7 +131,7 @@ void BeamGE2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, Sparse
         gather(e, ev.zd, qd);
         gather(e, ev.zdd, qdd);
         const double h = elements_[e].h, beta = beta_[e], cb = cb_[e], sb = sb_[e];
-        localJacobian<6>(
+        localJacobian<6, Dual<6>>(
             q, qd, qdd, c,
             [&](const auto* x, const auto*, const auto* xdd, auto* r) {
               kernels::geResidual(section_, h, beta, cb, sb, irho_, x, xdd, r);

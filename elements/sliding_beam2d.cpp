@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/autodiff.h"
+#include "core/dual.h"
 #include "core/errors.h"
 #include "core/parallel.h"
 #include "core/state.h"
@@ -187,7 +188,7 @@ void SlidingBeam2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, S
         gather8(e, ev.zd, Qd);
         gather8(e, ev.zdd, Qdd);
         const auto& E = consts_[e];
-        localJacobian<8>(
+        localJacobian<8, Dual<8>>(
             Q, Qd, Qdd, c,
             [&](const auto* q, const auto* qd, const auto* qdd, auto* r) {
               kernels::slidingResidual(E, section_, irho_, q, qd, qdd, r, omit_);
