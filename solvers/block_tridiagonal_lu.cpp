@@ -115,7 +115,10 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
     auto solveColumns = [&](double* m, int width) {
       for (int c = 0; c < width; ++c) {
         for (int r = 0; r < s; ++r) col[r] = m[r * width + c];
-        luSolve<0>(s, d, perm, &invDiag_[o], col, col + s);
+        if (s == 3)  // a node's coordinates: unrolled
+          luSolve<3>(s, d, perm, &invDiag_[o], col, col + s);
+        else
+          luSolve<0>(s, d, perm, &invDiag_[o], col, col + s);
         for (int r = 0; r < s; ++r) m[r * width + c] = col[s + r];
       }
     };
@@ -126,7 +129,7 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
 
 namespace {
 
-// One level of the forward solve, w_k = D_k⁻¹ (b_k − A_k,k−1 w_k−1), and of the backward
+// One level of the forward solve, w_k = D_k⁻¹ b_k − F_k w_k−1, and of the backward
 // solve, x_k −= G_k x_k+1; sizes fixed at compile time where they are a node's 3 or 4
 // (the loops unrolled: twice as fast as with sizes known at run time), else at run time.
 template <int S, int P>
