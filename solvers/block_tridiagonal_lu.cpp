@@ -137,7 +137,7 @@ void forwardLevel(int s, int p, const double* f, const double* lu, const int* pe
                   const double* wp) {
   // D_k⁻¹ b_k does not depend on the previous level: only the product with F_k waits for
   // it, so the chain from level to level is one small product long.
-  constexpr int maxS = S ? S : 64;
+  constexpr int maxS = S ? S : BlockTridiagonalLU::kMaxLevelSize;
   const int ns = S ? S : s, np = S ? P : p;
   double c[maxS];
   luSolve<S>(ns, lu, perm, invDiag, bk, c);
@@ -182,7 +182,7 @@ struct Backward {
 }  // namespace
 
 void BlockTridiagonalLU::solve(double* b) const {
-  require(maxSize_ <= 64 || levels() == 0, "BlockTridiagonalLU::solve: levels of at most 64 unknowns");
+  require(maxSize_ <= kMaxLevelSize, "BlockTridiagonalLU::solve: levels of at most 64 unknowns");
   for (int k = 0; k < levels(); ++k) {
     const int s = sizes_[k], p = size(k - 1);
     const double* lo = &values_[base_[k]];

@@ -15,6 +15,8 @@ namespace slidebeam {
 
 class BlockTridiagonalLU {
  public:
+  /// The largest level solve() takes (its per-level work array).
+  static constexpr int kMaxLevelSize = 64;
   /// The unknowns are numbered level by level; `sizes[k]` > 0 is the size of level k.
   /// Entries may couple a level only to itself and its two neighbours.
   void setLevels(const std::vector<int>& sizes);
@@ -22,14 +24,16 @@ class BlockTridiagonalLU {
   int maxLevelSize() const { return maxSize_; }
   /// Position in values() of entry (i, j) of the matrix; −1 if |level(i) − level(j)| > 1.
   int offsetOf(int i, int j) const;
-  /// The matrix entries, to be filled through offsetOf before factorize (zeroed by clear).
+  /// The matrix entries, to be filled through offsetOf before factorize (zeroed by clear);
+  /// factorize overwrites them with the factors.
   double* values() { return values_.data(); }
   void clear();
   /// Factorizes in place. Throws SingularMatrixError("block pivot", unknown) when a pivot
   /// of some D_k is at most `relativeTiny` times the largest entry of its row in A (each
   /// row measured in its own units: a multiplier's pivot −c²/k is small against k).
   void factorize(double relativeTiny);
-  /// Solves A x = b in place (b overwritten by x); after factorize.
+  /// Solves A x = b in place (b overwritten by x); after factorize. Precondition: no level
+  /// wider than kMaxLevelSize (PreconditionError otherwise).
   void solve(double* b) const;
   /// Sign of det A = Π det D_k, after factorize.
   int determinantSign() const { return sign_; }
@@ -37,7 +41,8 @@ class BlockTridiagonalLU {
   double solveCost() const { return static_cast<double>(values_.size()); }
 
  private:
-  // Level k holds, row-major and contiguous from base_[k]: F_k (s × p), the LU of D_k
+  // Level k holds, row-major and contiguous from base_[k]: A_k,k−1, replaced by F_k when
+  // factorized (s × p), the LU of D_k
   // (s × s; its row order in perm_ and 1/U_rr in invDiag_ from start_[k]) and G_k (s × n),
   // with s, p, n the sizes of levels k, k − 1, k + 1.
   int size(int k) const { return k >= 0 && k < levels() ? sizes_[k] : 0; }

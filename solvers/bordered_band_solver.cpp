@@ -175,6 +175,9 @@ void BorderedBandSolver::factorize(const CscMatrix& A) {
   double* dest[4] = {blocks_.values(), AIB_.data(), ABI_.data(), ABB_.data()};
   for (std::size_t k = 0; k < kind_.size(); ++k) dest[kind_[k]][offset_[k]] += A.values[k];
   try {
+    // Levels wider than the block solve supports (a pattern that is no chain, forced to
+    // `banded`): KLU, as for a failed pivot.
+    if (blocks_.maxLevelSize() > BlockTridiagonalLU::kMaxLevelSize) throw SingularMatrixError("level too wide", -1);
     try {
       blocks_.factorize(1e-14);
     } catch (const SingularMatrixError& e) {

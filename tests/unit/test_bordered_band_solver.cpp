@@ -161,6 +161,15 @@ TEST(BorderedBandSolver, AutoKeepsKluWhereTheBandDoesNotPay) {
   Eigen::VectorXd b = Eigen::VectorXd::Ones(80), x = b;
   s->solve(x.data());
   EXPECT_LT((A * x - b).cwiseAbs().maxCoeff(), 1e-12);
+  // Forced (`linearSolver="banded"`): a level of 79 unknowns is wider than the block
+  // solve takes, so the factorization is KLU's.
+  BorderedBandSolver forced;
+  forced.analyze(c);
+  forced.factorize(c);
+  EXPECT_TRUE(forced.fellBack());
+  x = b;
+  forced.solve(x.data());
+  EXPECT_LT((A * x - b).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace
