@@ -5,7 +5,6 @@
 // derivative of r along that seed is column j of J (docs/theory.md §T-8.4).
 #pragma once
 #include <Eigen/Core>
-#include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "core/eval.h"
@@ -15,6 +14,18 @@ namespace slidebeam {
 template <int N>
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 
+/// Seeding and read-out of a forward-mode scalar: x with derivative `scale` along seed
+/// j, and derivative j. Overloaded for AD<N> here and for Dual<N> in core/dual.h (the
+/// pointer argument only selects the overload).
+template <int N>
+AD<N> seeded(const AD<N>*, double x, int j, double scale) {
+  return AD<N>(x, Eigen::Matrix<double, N, 1>::Unit(j) * scale);
+}
+template <int N>
+double derivative(const AD<N>& x, int j) {
+  return x.derivatives()(j);
+}
+
 /// Computes the column-major N×N block `J` of kernel `f`, which must be callable as
 /// f(const S* q, const S* qd, const S* qdd, S* r) for S = double and S = Scalar: AD<N>
 /// (Eigen's AutoDiff, any kernel) or Dual<N> (core/dual.h: arithmetic and sinCos only,
@@ -23,28 +34,17 @@ template <int N, class Scalar = AD<N>, class F>
 void localJacobian(const double* q, const double* qd, const double* qdd, const JacobianCoefficients& c, F&& f,
                    double* J) {
   using S = Scalar;
+  const S* tag = nullptr;
   S aq[N], aqd[N], aqdd[N], ar[N];
   for (int j = 0; j < N; ++j) {
-    if constexpr (std::is_same_v<S, AD<N>>) {
-      aq[j] = S(q[j], Eigen::Matrix<double, N, 1>::Unit(j) * c.k);
-      aqd[j] = S(qd[j], Eigen::Matrix<double, N, 1>::Unit(j) * c.d);
-      aqdd[j] = S(qdd[j], Eigen::Matrix<double, N, 1>::Unit(j) * c.m);
-      ar[j] = S(0.0, Eigen::Matrix<double, N, 1>::Zero());
-    } else {
-      aq[j] = S::seed(q[j], j, c.k);
-      aqd[j] = S::seed(qd[j], j, c.d);
-      aqdd[j] = S::seed(qdd[j], j, c.m);
-      ar[j] = S(0.0);
-    }
+    aq[j] = seeded(tag, q[j], j, c.k);
+    aqd[j] = seeded(tag, qd[j], j, c.d);
+    aqdd[j] = seeded(tag, qdd[j], j, c.m);
+    ar[j] = seeded(tag, 0.0, j, 0.0);
   }
   f(aq, aqd, aqdd, ar);
   for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) {
-      if constexpr (std::is_same_v<S, AD<N>>)
-        J[i + N * j] = ar[i].derivatives()(j);
-      else
-        J[i + N * j] = ar[i].derivative(j);
-    }
+    for (int j = 0; j < N; ++j) J[i + N * j] = derivative(ar[i], j);
 }
 
 /// Value of a scalar that may be an AD type.

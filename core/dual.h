@@ -13,27 +13,11 @@
 namespace slidebeam {
 
 namespace detail {
+// W doubles (and W 64-bit lane indices) as GCC vectors; W a power of two.
 template <int W>
-struct DualLanes;
-template <>
-struct DualLanes<2> {
-  using type = double __attribute__((vector_size(16)));
-  using index = long long __attribute__((vector_size(16)));
-};
-template <>
-struct DualLanes<4> {
-  using type = double __attribute__((vector_size(32)));
-  using index = long long __attribute__((vector_size(32)));
-};
-template <>
-struct DualLanes<8> {
-  using type = double __attribute__((vector_size(64)));
-  using index = long long __attribute__((vector_size(64)));
-};
-template <>
-struct DualLanes<16> {
-  using type = double __attribute__((vector_size(128)));
-  using index = long long __attribute__((vector_size(128)));
+struct DualLanes {
+  typedef double type __attribute__((vector_size(8 * W)));
+  typedef long long index __attribute__((vector_size(8 * W)));
 };
 }  // namespace detail
 
@@ -59,7 +43,6 @@ struct Dual {
     return Dual(x, lane == j ? s : zero);
   }
   double value() const { return v; }
-  double derivative(int j) const { return d[j]; }
 
   Dual& operator+=(const Dual& o) {
     v += o.v;
@@ -131,6 +114,16 @@ template <int N>
 inline Dual<N> operator/(double a, const Dual<N>& b) {
   const double q = a / b.v;
   return {q, b.d * (-q / b.v)};
+}
+
+/// The seeding and read-out of localJacobian (core/autodiff.h), as for AD<N>.
+template <int N>
+inline Dual<N> seeded(const Dual<N>*, double x, int j, double scale) {
+  return Dual<N>::seed(x, j, scale);
+}
+template <int N>
+inline double derivative(const Dual<N>& x, int j) {
+  return x.d[j];
 }
 
 /// (T-64) with d sin = cos dx, d cos = −sin dx.

@@ -11,32 +11,10 @@ namespace slidebeam {
 /// Elements below which loops run serially.
 constexpr int kParallelMinElements = 2000;
 
-/// Calls compute(e, out) for e in [0, n) (possibly concurrently; out has `width` ≤ 64
-/// doubles) and then scatter(e, out) in order, chunk by chunk.
-template <class Compute, class Scatter>
-void forEachElement(int n, int width, std::vector<double>& buffer, Compute&& compute, Scatter&& scatter) {
-  if (n < kParallelMinElements) {  // serial: no parallel region, no buffer pass
-    double local[64];
-    for (int e = 0; e < n; ++e) {
-      compute(e, local);
-      scatter(e, local);
-    }
-    return;
-  }
-  constexpr int chunk = 4096;
-  buffer.resize(static_cast<std::size_t>(std::min(n, chunk)) * width);
-  for (int e0 = 0; e0 < n; e0 += chunk) {
-    const int m = std::min(chunk, n - e0);
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < m; ++i) compute(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
-    for (int i = 0; i < m; ++i) scatter(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
-  }
-}
-
-/// As forEachElement, with `compute4(e0, out)` evaluating elements e0 … e0 + 3 together
-/// (e0 a multiple of 4; out holds their four results of `width` one after the other) and
-/// `compute` the remaining n mod 4. The results are scattered in element order, as by
-/// forEachElement. Precondition: width ≤ 64.
+/// Calls compute4(e0, out) for e0 = 0, 4, 8, … (elements e0 … e0 + 3 together; out holds
+/// their four results of `width` ≤ 64 doubles one after the other), compute(e, out) for
+/// the remaining n mod 4 (possibly concurrently), and then scatter(e, out) in element
+/// order, chunk by chunk.
 template <class Compute4, class Compute, class Scatter>
 void forEachElement4(int n, int width, std::vector<double>& buffer, Compute4&& compute4, Compute&& compute,
                      Scatter&& scatter) {
@@ -62,6 +40,17 @@ void forEachElement4(int n, int width, std::vector<double>& buffer, Compute4&& c
     for (int i = 4 * groups; i < m; ++i) compute(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
     for (int i = 0; i < m; ++i) scatter(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
   }
+}
+
+/// The same with one element per call: compute(e, out) for e in [0, n).
+template <class Compute, class Scatter>
+void forEachElement(int n, int width, std::vector<double>& buffer, Compute&& compute, Scatter&& scatter) {
+  forEachElement4(
+      n, width, buffer,
+      [&](int e0, double* out) {
+        for (int i = 0; i < 4; ++i) compute(e0 + i, out + i * width);
+      },
+      compute, scatter);
 }
 
 }  // namespace slidebeam

@@ -102,8 +102,7 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
         const Pack4 h(elements_[e0].h, elements_[e0 + 1].h, elements_[e0 + 2].h, elements_[e0 + 3].h);
         const Pack4 beta = lanes(beta_), cb = lanes(cb_), sb = lanes(sb_);
         kernels::geResidual(section_, h, beta, cb, sb, irho_, q, qdd, re);
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 6; ++j) out[6 * i + j] = re[j][i];
+        Pack4::toElements(re, 6, out);
       },
       [&](int e, double* re) {
         double q[6], qdd[6];

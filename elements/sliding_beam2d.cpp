@@ -162,8 +162,7 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
           Qdd[j] = Pack4::gather(ev.zdd, ix, j);
         }
         kernels::slidingResidual(consts4_[e0 / 4], section_, irho_, Q, Qd, Qdd, re, omit_);
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 8; ++j) out[8 * i + j] = re[j][i];
+        Pack4::toElements(re, 8, out);
       },
       [&](int e, double* re) {
         double Q[8], Qd[8], Qdd[8];

@@ -10,12 +10,10 @@ namespace slidebeam {
 NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind) : opt_(opt), linear_(makeLinearSolver(kind)) {}
 
 double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) {
-  // Array expressions (vectorized; the loop with its division was 5 % of a cantilever's
-  // run). 0·x is NaN for NaN and ±Inf: any non-finite entry shows in the sum.
-  const double poison = (0.0 * dx.array()).sum();
-  if (poison != 0.0) return std::numeric_limits<double>::quiet_NaN();
+  // Array expressions (vectorized; the loop with its division was 5 % of a cantilever's run).
+  if (!allFinite(dx)) return std::numeric_limits<double>::quiet_NaN();
   if (nq == 0) return 0.0;
-  return (dx.head(nq).array().abs() / (o.atol + o.rtol * x.head(nq).array().abs())).maxCoeff();
+  return (dx.head(nq).array().abs() / toleratedError(o, x.head(nq).array())).maxCoeff();
 }
 
 double NewtonSolver::norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) const {

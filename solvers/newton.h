@@ -76,6 +76,14 @@ struct NewtonOptions {
 /// The tolerated error of an unknown of value x, w = atol + rtol |x| [m, rad]: the weight of
 /// the increment norm (T-35) and of the equation scales (T-57).
 inline double toleratedError(const NewtonOptions& o, double x) { return o.atol + o.rtol * std::abs(x); }
+/// The same for every entry of an array expression (vectorized).
+template <class Derived>
+auto toleratedError(const NewtonOptions& o, const Eigen::ArrayBase<Derived>& x) {
+  return o.atol + o.rtol * x.abs();
+}
+/// Whether every entry is finite, as one vectorized sum (0·x is NaN for NaN and ±∞;
+/// Eigen's allFinite branches per entry).
+inline bool allFinite(const Eigen::VectorXd& v) { return (0.0 * v.array()).sum() == 0.0; }
 
 /// The weighted increment norm (T-35) over the first nq (coordinate) entries; NaN when
 /// any entry of dx is not finite.

@@ -64,7 +64,7 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   /// the increment norm (T-35), is ≥ 0, else −1 (a_n pointed the wrong way).
   double bestPredictorWeight(const Eigen::VectorXd& x, const NewtonOptions& o) const {
     // The weight's denominator Σ w²d² is positive: its sign is that of the numerator.
-    const auto w = o.atol + o.rtol * x.head(nf_).array().abs();  // toleratedError, per entry
+    const auto w = toleratedError(o, x.head(nf_).array());
     const double num = ((x.head(nf_).array() - p_) * guessA_->head(nf_).array() / (w * w)).sum();
     return num >= 0 ? 1.0 : -1.0;
   }
@@ -165,9 +165,7 @@ void TimeIntegrator::tryStep(State& s, double h) {
   predictorWeight_ = p.bestPredictorWeight(x, opt_.newton);
   p.setState(x);
   State& n = p.state();
-  // 0·x is NaN for NaN and ±Inf: one vectorized sum per vector (allFinite branched per entry).
-  auto finite = [](const Eigen::VectorXd& v) { return (0.0 * v.array()).sum() == 0.0; };
-  if (!finite(n.z) || !finite(n.zd) || !finite(n.zdd)) {
+  if (!allFinite(n.z) || !allFinite(n.zd) || !allFinite(n.zdd)) {
     throw ConvergenceError("the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h), {}, s.t + h);
   }
   p.pseudoAcceleration(acc_);
