@@ -34,8 +34,10 @@ std::string statusJson(const std::string& status, const std::string& reason, dou
   std::snprintf(
       buf, sizeof buf,
       "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
-      "  \"jacobianUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n  \"solverSeconds\": %.6g,\n",
-      t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.halvings, wall, c.solverSeconds);
+      "  \"jacobianUpdates\": %ld,\n  \"borderUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n"
+      "  \"solverSeconds\": %.6g,\n",
+      t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.borderUpdates, c.halvings, wall,
+      c.solverSeconds);
   body << "{\n  \"status\": " << jsonString(status) << ",\n  \"reason\": " << jsonString(reason) << ",\n"
        << "  \"scene\": " << jsonString(scene) << ",\n"
        << buf;

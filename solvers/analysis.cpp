@@ -31,6 +31,7 @@ class CounterRecord {
     c_.loadSteps += st.loadSteps;
     c_.newtonIterations += st.newton.iterations;
     c_.jacobianUpdates += st.newton.jacobians;
+    c_.borderUpdates += st.newton.borderUpdates;
   }
   void add(const PathStats& st) {
     c_.loadSteps += st.increments;
@@ -45,6 +46,7 @@ class CounterRecord {
     c_.halvings += st.halvings;
     c_.newtonIterations += st.newton.iterations;
     c_.jacobianUpdates += st.newton.jacobians;
+    c_.borderUpdates += st.newton.borderUpdates;
   }
   const Solver& solver_;
   RunCounters& c_;

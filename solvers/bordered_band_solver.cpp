@@ -168,6 +168,7 @@ void BorderedBandSolver::analyze(const CscMatrix& A) {
 void BorderedBandSolver::factorize(const CscMatrix& A) {
   require(A.rowIdx.size() == kind_.size(), "BorderedBandSolver::factorize before analyze (or another pattern)");
   ++count_;
+  factored_ = false;
   blocks_.clear();
   AIB_.setZero();
   ABI_.setZero();
@@ -183,18 +184,9 @@ void BorderedBandSolver::factorize(const CscMatrix& A) {
     } catch (const SingularMatrixError& e) {
       throw SingularMatrixError(e.what(), interior_[e.column()]);
     }
-    const int m = st_.border;
-    if (m > 0) {
-      Y_ = AIB_;
-      for (int q = 0; q < m; ++q) blocks_.solve(Y_.col(q).data());
-      schur_.compute(ABB_ - ABI_ * Y_);
-      const Eigen::MatrixXd& lu = schur_.matrixLU();
-      const double big = lu.diagonal().cwiseAbs().maxCoeff();
-      for (int q = 0; q < m; ++q)
-        if (!(std::abs(lu(q, q)) > 1e-13 * big)) throw SingularMatrixError("Schur pivot", border_[q]);
-      xb_.resize(m);
-    }
+    formSchur();
     fallbackActive_ = false;
+    factored_ = true;
   } catch (const SingularMatrixError&) {
     // A_II or S is singular or unstable in this order: KLU (full pivoting over the whole
     // matrix) decides, and reports a truly singular matrix itself.
@@ -205,7 +197,50 @@ void BorderedBandSolver::factorize(const CscMatrix& A) {
     }
     fallback_->factorize(A);
     fallbackActive_ = true;
+    factored_ = true;
   }
+}
+
+void BorderedBandSolver::formSchur() {
+  const int m = st_.border;
+  if (m == 0) return;
+  Y_ = AIB_;
+  for (int q = 0; q < m; ++q) blocks_.solve(Y_.col(q).data());
+  const Eigen::MatrixXd P = ABI_ * Y_;
+  schur_.compute(ABB_ - P);
+  // A pivot is tested against the terms S = A_BB − A_BI Y cancelled to form it (against
+  // the largest pivot alone, a 1×1 complement could never fail).
+  const Eigen::MatrixXd& lu = schur_.matrixLU();
+  const double big = (ABB_.cwiseAbs() + P.cwiseAbs()).maxCoeff();
+  for (int q = 0; q < m; ++q)
+    if (!(std::abs(lu(q, q)) > 1e-13 * big)) throw SingularMatrixError("Schur pivot", border_[q]);
+  xb_.resize(m);
+}
+
+const std::vector<int>& BorderedBandSolver::borderUnknowns() const {
+  static const std::vector<int> none;
+  return fallbackActive_ || !factored_ ? none : border_;
+}
+
+bool BorderedBandSolver::replaceBorder(const double* columns, int nq) {
+  require(!fallbackActive_ && factored_, "BorderedBandSolver::replaceBorder without a factorization of its own");
+  const int ni = static_cast<int>(interior_.size()), m = st_.border, n = st_.n;
+  for (int q = 0; q < m; ++q) {
+    const double* c = columns + static_cast<std::ptrdiff_t>(q) * n;
+    for (int p = 0; p < ni; ++p) {
+      const int i = interior_[p];
+      AIB_(p, q) = c[i];
+      if (i < nq && border_[q] < nq) ABI_(q, p) = c[i];
+    }
+    for (int r = 0; r < m; ++r) ABB_(r, q) = c[border_[r]];
+  }
+  try {
+    formSchur();
+  } catch (const SingularMatrixError&) {
+    factored_ = false;  // refuses to solve until factorized again
+    return false;
+  }
+  return true;
 }
 
 void BorderedBandSolver::solve(double* b) {
@@ -213,7 +248,7 @@ void BorderedBandSolver::solve(double* b) {
     fallback_->solve(b);
     return;
   }
-  require(count_ > 0, "BorderedBandSolver::solve before factorize");
+  require(factored_, "BorderedBandSolver::solve before factorize (or after a border that made it singular)");
   const int ni = static_cast<int>(interior_.size()), m = st_.border;
   for (int p = 0; p < ni; ++p) y_[p] = b[interior_[p]];
   blocks_.solve(y_.data());
@@ -275,6 +310,11 @@ class AutoLinearSolver final : public LinearSolver {
   void solve(double* b) override { chosen_->solve(b); }
   FactorSize factorSize() const override { return chosen_ ? chosen_->factorSize() : FactorSize{}; }
   int determinantSign() const override { return chosen_->determinantSign(); }
+  const std::vector<int>& borderUnknowns() const override {
+    static const std::vector<int> none;
+    return chosen_ ? chosen_->borderUnknowns() : none;
+  }
+  bool replaceBorder(const double* columns, int nq) override { return chosen_->replaceBorder(columns, nq); }
 
  private:
   std::unique_ptr<LinearSolver> chosen_;

@@ -46,12 +46,17 @@ class BorderedBandSolver final : public LinearSolver {
   void solve(double* b) override;
   FactorSize factorSize() const override;
   int determinantSign() const override;
+  const std::vector<int>& borderUnknowns() const override;
+  bool replaceBorder(const double* columns, int nq) override;
   const Structure& structure() const { return st_; }
   /// Whether the last factorization fell back to KLU.
   bool fellBack() const { return fallbackActive_; }
 
  private:
   struct Ordering;
+  /// Y = A_II⁻¹ A_IB and the LU of the Schur complement S = A_BB − A_BI Y; throws
+  /// SingularMatrixError on a vanishing pivot of S.
+  void formSchur();
   Structure st_;
   std::vector<int> interior_, border_;  // old indices, in the new order
   std::vector<int> posOf_;              // old index → position in I (≥ 0) or −1 − position in B
@@ -65,6 +70,7 @@ class BorderedBandSolver final : public LinearSolver {
   Eigen::VectorXd xb_;
   std::unique_ptr<LinearSolver> fallback_;
   bool fallbackAnalyzed_ = false, fallbackActive_ = false;
+  bool factored_ = false;  // a factorization (with its border) is ready to solve with
 };
 
 /// LinearSolverKind::Auto: KLU, replaced by a BorderedBandSolver after the first

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/sparse_assembler.h"
@@ -30,6 +31,20 @@ class LinearSolver {
   /// Sign of det(A) of the last factorization (+1 or −1): a change along a static path
   /// marks a limit or bifurcation point (docs/theory.md §T-13.3).
   virtual int determinantSign() const = 0;
+  /// Unknowns whose rows and columns replaceBorder can renew without factorizing the
+  /// rest again (a bordered solver's dense border); empty for a solver without one.
+  virtual const std::vector<int>& borderUnknowns() const {
+    static const std::vector<int> none;
+    return none;
+  }
+  /// Renews the border of the last factorization (docs/theory.md (T-65)): `columns` holds,
+  /// column-major with n rows, the new column of each borderUnknowns() entry; the border
+  /// rows take their transposes over the first nq unknowns (the coordinates: exact where
+  /// that block is symmetric) and keep their entries in the other columns. The factors
+  /// of the rest are kept, so the matrix solved with is an approximation, for modified
+  /// Newton. Returns false when the renewed border makes the factorization singular; the
+  /// solver must then be factorized again before the next solve.
+  virtual bool replaceBorder(const double* columns, int nq) { return false; }
 
  protected:
   int count_ = 0;

@@ -21,6 +21,8 @@ double NewtonSolver::norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, i
 }
 
 void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
+  static const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
+  if (debug) std::fprintf(stderr, "  new iteration matrix\n");
   const CscMatrix& J = p.jacobian(x);
   if (!analyzed_) {
     linear_->analyze(J);
@@ -31,7 +33,31 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
   ++stats_.jacobians;
   haveMatrix_ = true;
   fresh_ = true;
-  refreshNext_ = false;
+  refreshNext_ = borderNext_ = false;
+}
+
+// (T-65): the columns of the border unknowns by forward differences of the residual, the
+// step √ε times the coordinate's magnitude (at least the model's size, the largest
+// coordinate), which balances truncation against round-off.
+bool NewtonSolver::renewBorder(NonlinearProblem& p, const Eigen::VectorXd& x) {
+  const std::vector<int>& border = linear_->borderUnknowns();
+  if (border.empty()) return false;
+  const int n = static_cast<int>(x.size()), nq = p.numCoordinates();
+  const double size = nq ? x.head(nq).cwiseAbs().maxCoeff() : 0.0;
+  borderCols_.resize(border.size() * static_cast<std::size_t>(n));
+  xp_ = x;
+  for (std::size_t q = 0; q < border.size(); ++q) {
+    const int j = border[q];
+    const double h = 1.4901161193847656e-8 * std::max({std::abs(x[j]), size, 1e-300});
+    xp_[j] = x[j] + h;
+    const double step = xp_[j] - x[j];  // the step the coordinates hold
+    p.residual(xp_, rp_);
+    ++stats_.residuals;
+    xp_[j] = x[j];
+    Eigen::Map<Eigen::VectorXd>(borderCols_.data() + q * n, n) = (rp_ - r_) / step;
+  }
+  ++stats_.borderUpdates;
+  return linear_->replaceBorder(borderCols_.data(), nq);
 }
 
 void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
@@ -183,6 +209,10 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
     // γ of earlier solves, decaying: a calibration that is not renewed loosens slowly.
     double gammaStep = attempt == 0 ? 0.5 * gamma_ : 0.0;
     bool restart = false;
+    // The border is renewed at most once per attempt: at its first iterate when the last
+    // step asked for it, or at a stale matrix's stall.
+    bool renewPending = attempt == 0 && borderNext_ && !fresh_, renewed = false;
+    borderNext_ = false;
     for (int it = 1; it <= opt_.maxIterations && !restart; ++it) {
       p.residual(x, r_);
       ++stats_.residuals;
@@ -198,6 +228,12 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         return;
       }
       if (!opt_.modified && it > 1) refresh(p, x);
+      if (renewPending) {
+        renewPending = false;
+        renewed = true;
+        if (debug) std::fprintf(stderr, "  border renewed\n");
+        if (!renewBorder(p, x)) refresh(p, x);
+      }
       dx_ = -r_;
       linear_->solve(dx_.data());
       ++stats_.iterations;
@@ -241,12 +277,27 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
           continue;
         }
         eta = theta < 1.0 ? theta / (1.0 - theta) : 1e6;
-        if (theta > opt_.refreshRate) refreshNext_ = true;
+        // Slower than refreshRate: renew the border first where the solver has one (the
+        // free boundaries' columns change fastest, T-65), the whole matrix when a renewed
+        // border has not helped enough.
+        if (theta > opt_.refreshRate) {
+          if (!fresh_ && !renewed && !linear_->borderUnknowns().empty())
+            borderNext_ = true;
+          else
+            refreshNext_ = true;
+        }
         // A matrix that contracts slowly is refreshed at the current iterate (from here
         // the iteration converges quadratically): a stale one at once, a fresh one from
         // the third iteration on (the matrix of the start point of a strongly nonlinear
         // step; e.g. the moving-load bridge at v > 38 m/s crawled at θ ≈ 0.46 to the
         // iteration limit).
+        if (opt_.modified && theta > 0.2 && !fresh_ && !renewed && !linear_->borderUnknowns().empty()) {
+          x += dx_;
+          renewPending = true;
+          prev = 0;
+          eta = 1.0;
+          continue;
+        }
         if (opt_.modified && theta > 0.2 && (!fresh_ || it >= 3)) {
           x += dx_;
           refresh(p, x);

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/sparse_assembler.h"
@@ -91,6 +92,7 @@ double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Ei
 
 struct NewtonStats {
   long iterations = 0, jacobians = 0, residuals = 0;
+  long borderUpdates = 0;  ///< renewals of a kept matrix's border alone (T-65)
 };
 
 class NewtonSolver {
@@ -121,12 +123,17 @@ class NewtonSolver {
   /// matrix or for a residual in a row of zero scale.
   double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x);
   bool weightsMoved(const Eigen::VectorXd& x) const;
+  /// Renews the border rows and columns of the kept factorization at x (r_ = r(x)), one
+  /// difference quotient of the residual per border unknown (T-65); false when the
+  /// solver has no border or the renewed matrix is singular (then it needs a refresh).
+  bool renewBorder(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Applies the accepted increment and throws ConvergenceError when what rounding lost
   /// of it leaves an equation out of balance (see the header comment).
   void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
+  bool borderNext_ = false;      // renew the border at the next solve (it converged slower than refreshRate)
   double eta_ = 1.0;             // contraction estimate carried between solves
   double gamma_ = 0.0;           // largest ‖Δ‖/ρ seen (T-57), carried between solves
   CscMatrix absJ_;               // |J| of the current factorization, coordinate columns
@@ -136,9 +143,11 @@ class NewtonSolver {
   Eigen::VectorXd scaleWeight_;  // the weights w it was formed with
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
-  double normJ_ = 0;       // max sampled ‖J‖∞ over the coordinate block
-  double forceScale_ = 0;  // the largest term of the last residual scale evaluated
-  long normSampled_ = -1;  // stats_.jacobians when it was last sampled
+  Eigen::VectorXd xp_, rp_;         // a perturbed iterate and its residual (T-65)
+  std::vector<double> borderCols_;  // the renewed border columns, column-major
+  double normJ_ = 0;                // max sampled ‖J‖∞ over the coordinate block
+  double forceScale_ = 0;           // the largest term of the last residual scale evaluated
+  long normSampled_ = -1;           // stats_.jacobians when it was last sampled
 };
 
 }  // namespace slidebeam

@@ -5,9 +5,11 @@
 
 #include <Eigen/Dense>
 #include <random>
+#include <vector>
 
 #include "tests/support/dense_csc.h"
 
+#include "core/errors.h"
 #include "solvers/bordered_band_solver.h"
 
 namespace slidebeam {
@@ -68,6 +70,83 @@ TEST(BorderedBandSolver, SolvesABeamChainWithMultipliersAndABorderToRoundOff) {
     EXPECT_LT(relativeError(s, B, 8), 1e-12);
     EXPECT_EQ(s.determinantSign(), B.partialPivLu().determinant() < 0 ? -1 : 1);
   }
+}
+
+// A chain as beamChain, but with the dense unknown a coordinate (numbered after the
+// nodes, before the multipliers, as a free boundary is) and a symmetric coupling to the
+// nodes; its row also has entries in the multipliers' columns.
+Eigen::MatrixXd borderedChain(int nodes, unsigned seed, int& nq) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nn = 3 * nodes, nl = nodes / 5, n = nn + 1 + nl;
+  nq = nn + 1;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (int a = 0; a < nodes; ++a)
+    for (int b = std::max(0, a - 1); b <= std::min(nodes - 1, a + 1); ++b)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) A(3 * a + i, 3 * b + j) = u(gen) + (a == b && i == j ? 4.0 : 0.0);
+  for (int k = 0; k < nl; ++k) A(nq + k, 15 * k) = A(15 * k, nq + k) = 1.0 + 0.1 * k;
+  for (int i = 0; i < nn; ++i) A(nn, i) = A(i, nn) = 0.01 * u(gen);
+  for (int k = 0; k < nl; ++k) A(nn, nq + k) = A(nq + k, nn) = 0.5;
+  A(nn, nn) = 2.0;
+  return A;
+}
+
+// (T-65): the border's columns renewed, its rows their transposes over the coordinates
+// and kept in the multipliers' columns, the interior's factors kept.
+TEST(BorderedBandSolver, ARenewedBorderSolvesTheMatrixWithThatBorderToRoundOff) {
+  int nq = 0;
+  const Eigen::MatrixXd A = borderedChain(60, 11, nq);
+  const int n = static_cast<int>(A.rows()), b = nq - 1;
+  BorderedBandSolver s;
+  s.analyze(toCsc(A));
+  s.factorize(toCsc(A));
+  ASSERT_FALSE(s.fellBack());
+  ASSERT_EQ(s.borderUnknowns(), std::vector<int>{b});
+  Eigen::MatrixXd B = A;  // another border: column, and row over the coordinates
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < b; ++i) B(i, b) = B(b, i) = 0.05 * u(gen);
+  B(b, b) = 3.0;
+  for (int i = nq; i < n; ++i) B(i, b) = 0.25;  // multiplier rows of the column: from the column
+  Eigen::VectorXd column = B.col(b);
+  ASSERT_TRUE(s.replaceBorder(column.data(), nq));
+  EXPECT_LT(relativeError(s, B, 9), 1e-12) << "the matrix with the renewed border";
+  EXPECT_GT(relativeError(s, A, 9), 1e-4) << "not the old one";
+  // A border row that is not the column's transpose is taken as if it were.
+  Eigen::MatrixXd C = B;
+  for (int i = 0; i < b; ++i) C(b, i) += 0.01;
+  ASSERT_TRUE(s.replaceBorder(column.data(), nq));
+  EXPECT_LT(relativeError(s, B, 10), 1e-12);
+  EXPECT_GT(relativeError(s, C, 10), 1e-6);
+}
+
+TEST(BorderedBandSolver, ABorderThatMakesTheMatrixSingularIsRefusedUntilTheNextFactorization) {
+  int nq = 0;
+  const Eigen::MatrixXd A = borderedChain(40, 12, nq);
+  const int b = nq - 1;
+  BorderedBandSolver s;
+  s.analyze(toCsc(A));
+  s.factorize(toCsc(A));
+  // Corner d = cᵀ A_II⁻¹ c over the interior makes the Schur complement zero.
+  Eigen::VectorXd column = A.col(b);
+  std::vector<int> interior;
+  for (int i = 0; i < A.rows(); ++i)
+    if (i != b) interior.push_back(i);
+  Eigen::MatrixXd AII(interior.size(), interior.size());
+  Eigen::VectorXd c(interior.size()), rT(interior.size());
+  for (std::size_t p = 0; p < interior.size(); ++p) {
+    c[p] = A(interior[p], b);
+    rT[p] = interior[p] < nq ? A(interior[p], b) : A(b, interior[p]);  // the row replaceBorder forms
+    for (std::size_t q = 0; q < interior.size(); ++q) AII(p, q) = A(interior[p], interior[q]);
+  }
+  column[b] = rT.dot(AII.partialPivLu().solve(c));
+  EXPECT_FALSE(s.replaceBorder(column.data(), nq));
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(A.rows());
+  EXPECT_THROW(s.solve(x.data()), PreconditionError) << "no solve with a singular border";
+  EXPECT_TRUE(s.borderUnknowns().empty());
+  s.factorize(toCsc(A));
+  EXPECT_LT(relativeError(s, A, 3), 1e-12);
 }
 
 // The linearized stiffness of a slender half-circle arch of `nodes` nodes (EA/EI = 10⁹:

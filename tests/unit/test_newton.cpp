@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/errors.h"
 #include "solvers/newton.h"
@@ -162,6 +163,90 @@ TEST(Newton, ModifiedNewtonRefreshesAStaleMatrixThatContractsSlowly) {
   Eigen::VectorXd r;
   p.residual(x, r);
   EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// The gradient of Π = ½ xᵀT x + ½ z² Σ a_i x_i + ¼ k z⁴ − bᵀx − b_z z over n chain
+// coordinates x (T tridiagonal, constant) and one coordinate z coupled to all of them (a
+// free boundary): only the border of the matrix, ∂r_i/∂z = a_i z = ∂r_z/∂x_i and
+// ∂r_z/∂z = Σ a_i x_i + 3k z², changes with the state.
+class BorderedPotential final : public NonlinearProblem {
+ public:
+  explicit BorderedPotential(int n) : n_(n), a_(n) {
+    for (int i = 0; i < n; ++i) a_[i] = 0.1 * std::sin(0.1 * i + 0.2);  // aᵀT⁻¹a < 2k: Π convex in z
+    J_.n = n + 1;
+    for (int j = 0; j <= n; ++j) {
+      J_.colPtr.push_back(static_cast<int>(J_.rowIdx.size()));
+      if (j < n) {
+        for (int i = std::max(0, j - 1); i <= std::min(n - 1, j + 1); ++i) J_.rowIdx.push_back(i);
+        J_.rowIdx.push_back(n);
+      } else {
+        for (int i = 0; i <= n; ++i) J_.rowIdx.push_back(i);
+      }
+    }
+    J_.colPtr.push_back(static_cast<int>(J_.rowIdx.size()));
+    J_.values.assign(J_.rowIdx.size(), 0.0);
+  }
+  int size() const override { return n_ + 1; }
+  int numCoordinates() const override { return n_ + 1; }
+  void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
+    r.resize(n_ + 1);
+    const double z = x[n_];
+    for (int i = 0; i < n_; ++i) {
+      r[i] = 3 * x[i] + 0.5 * a_[i] * z * z - 1.0;
+      if (i > 0) r[i] -= x[i - 1];
+      if (i < n_ - 1) r[i] -= x[i + 1];
+    }
+    r[n_] = z * a_.dot(x.head(n_)) + k * z * z * z - bz;
+  }
+  const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
+    const double z = x[n_];
+    for (int j = 0; j <= n_; ++j)
+      for (int p = J_.colPtr[j]; p < J_.colPtr[j + 1]; ++p) {
+        const int i = J_.rowIdx[p];
+        if (j < n_)
+          J_.values[p] = i == n_ ? a_[j] * z : (i == j ? 3.0 : -1.0);
+        else
+          J_.values[p] = i == n_ ? a_.dot(x.head(n_)) + 3 * k * z * z : a_[i] * z;
+      }
+    return J_;
+  }
+  double k = 1.0, bz = 1.0;
+
+ private:
+  int n_;
+  Eigen::VectorXd a_;
+  CscMatrix J_;
+};
+
+// (T-65): a kept matrix whose border alone has gone stale gets a renewed border, not a
+// new matrix, and converges to the same solutions as full Newton.
+TEST(Newton, ModifiedNewtonRenewsAStaleBorderInsteadOfTheWholeMatrix) {
+  auto run = [](LinearSolverKind kind, bool modified, std::vector<Eigen::VectorXd>& solutions) {
+    NewtonOptions o;
+    o.modified = modified;
+    o.rtol = o.atol = modified ? 1e-10 : 1e-12;
+    NewtonSolver s(o, kind);
+    BorderedPotential p(100);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(101);
+    x[100] = 1.0;
+    for (int step = 0; step < 12; ++step) {  // z grows with b_z
+      p.bz = 1.0 + 0.5 * step;
+      s.solve(p, x);
+      solutions.push_back(x);
+    }
+    return s.stats();
+  };
+  std::vector<Eigen::VectorXd> exact, renewed, refactored;
+  run(LinearSolverKind::Klu, false, exact);
+  const NewtonStats withBorder = run(LinearSolverKind::Banded, true, renewed);
+  const NewtonStats withoutBorder = run(LinearSolverKind::Klu, true, refactored);
+  EXPECT_GT(withBorder.borderUpdates, 0);
+  EXPECT_LT(withBorder.jacobians, withoutBorder.jacobians) << "renewed borders instead of matrices";
+  EXPECT_EQ(withoutBorder.borderUpdates, 0) << "KLU has no border";
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    EXPECT_LT((renewed[k] - exact[k]).cwiseAbs().maxCoeff(), 1e-8) << "step " << k;
+    EXPECT_LT((refactored[k] - exact[k]).cwiseAbs().maxCoeff(), 1e-8) << "step " << k;
+  }
 }
 
 TEST(Newton, FailureIsAConvergenceErrorWithItsRecord) {
