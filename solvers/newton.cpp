@@ -92,14 +92,16 @@ double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::Vecto
       const double w = scaleWeight_[j] = toleratedError(opt_, x[j]);
       for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
     }
+    // 1/R once per scale, so that each iteration multiplies (one pass) instead of dividing.
+    zeroScale_ = !(eqScale_.array() > 0).all();
+    inverseScale_ = eqScale_.array().max(std::numeric_limits<double>::min()).inverse().matrix();
   }
   // Rows with r_i = 0 count 0; a non-zero residual in a row without scale is +∞
   // (vectorized: the scale is floored only to keep 0/0 out of the maximum; a NaN in r
   // propagates to ρ, which the caller treats as no test).
   const auto a = r.array().abs();
-  const auto sc = eqScale_.array();
-  if (((a > 0) && !(sc > 0)).any()) return std::numeric_limits<double>::infinity();
-  return (a / sc.max(std::numeric_limits<double>::min())).maxCoeff<Eigen::PropagateNaN>();
+  if (zeroScale_ && ((a > 0) && !(eqScale_.array() > 0)).any()) return std::numeric_limits<double>::infinity();
+  return (a * inverseScale_.array()).maxCoeff<Eigen::PropagateNaN>();
 }
 
 void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail) {

@@ -133,14 +133,16 @@ class NewtonSolver {
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
-  bool borderNext_ = false;      // renew the border at the next solve (it converged slower than refreshRate)
-  double eta_ = 1.0;             // contraction estimate carried between solves
-  double gamma_ = 0.0;           // largest ‖Δ‖/ρ seen (T-57), carried between solves
-  CscMatrix absJ_;               // |J| of the current factorization, coordinate columns
-  int rows_ = -1;                // rows of that matrix
-  Eigen::VectorXd eqScale_;      // R of (T-57)
-  Eigen::VectorXd scaleAt_;      // the coordinates R was formed at
-  Eigen::VectorXd scaleWeight_;  // the weights w it was formed with
+  bool borderNext_ = false;       // renew the border at the next solve (it converged slower than refreshRate)
+  double eta_ = 1.0;              // contraction estimate carried between solves
+  double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
+  CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
+  int rows_ = -1;                 // rows of that matrix
+  Eigen::VectorXd eqScale_;       // R of (T-57)
+  Eigen::VectorXd inverseScale_;  // 1/R (R floored at the smallest normal double)
+  bool zeroScale_ = false;        // some R_i = 0
+  Eigen::VectorXd scaleAt_;       // the coordinates R was formed at
+  Eigen::VectorXd scaleWeight_;   // the weights w it was formed with
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   Eigen::VectorXd xp_, rp_;         // a perturbed iterate and its residual (T-65)

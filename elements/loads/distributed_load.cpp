@@ -6,23 +6,7 @@
 #include "core/errors.h"
 
 namespace slidebeam {
-namespace {
-
-// −∂W_ext/∂Q_e for one element of a sliding beam, Q_e = (q(6), a, b):
-// W_ext = (l/l0)(h/2) f·(q_a + q_b), l = a − b.
-void elementLoad(const double* f, double half, double inv_l0, double factor, const double* Q, double* r) {
-  const double phi = (Q[6] - Q[7]) * inv_l0;
-  double w = 0.0;
-  for (int c = 0; c < 3; ++c) {
-    r[c] -= factor * phi * half * f[c];
-    r[3 + c] -= factor * phi * half * f[c];
-    w += half * f[c] * (Q[c] + Q[3 + c]);
-  }
-  r[6] -= factor * w * inv_l0;
-  r[7] += factor * w * inv_l0;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 DistributedLoad::DistributedLoad(std::string name, const Beam2D& beam, int firstElement, int lastElement,
                                  std::array<double, 3> value, TimeFunctionPtr scale)
@@ -40,6 +24,8 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
   ends_.clear();
   elems_.clear();
   std::map<int, double> fixed;  // coordinate → constant force of the material elements
+  std::map<std::pair<int, int>, std::map<int, double>> byDomain;  // (X_{i+1}, X_i) → coordinate → weight
+  std::map<std::pair<int, int>, double> inverseL0;
   for (int e = e0_; e <= e1_; ++e) {
     const auto& el = beam_.element(e);
     const auto st = beam_.stretch(e);
@@ -57,8 +43,24 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
     x.idx[6] = st.ia;
     x.idx[7] = st.ib;
     x.inv_l0 = 1.0 / st.l0;
+    auto& weights = byDomain[{st.ia, st.ib}];
+    inverseL0[{st.ia, st.ib}] = x.inv_l0;
+    for (int i = 0; i < 6; ++i) weights[x.idx[i]] += x.half * f_[i % 3];
     elems_.push_back(x);
     blocks_.push_back(pattern.addBlock(x.idx));
+  }
+  domains_.clear();
+  for (const auto& [key, weights] : byDomain) {
+    DomainLoad d;
+    d.ia = key.first;
+    d.ib = key.second;
+    d.inv_l0 = inverseL0[key];
+    for (const auto& [i, w] : weights) {  // ascending: runs of consecutive indices
+      if (d.runs.empty() || d.runs.back()[0] + d.runs.back()[1] != i) d.runs.push_back({i, 0});
+      ++d.runs.back()[1];
+      d.weight.push_back(w);
+    }
+    domains_.push_back(std::move(d));
   }
   fixedIdx_.clear();
   fixedForce_.clear();
@@ -88,12 +90,23 @@ void DistributedLoad::addResidual(const Eval& ev, double* r) const {
   if (s == 0.0) return;
   const double* z = ev.z;
   for (std::size_t i = 0; i < fixedIdx_.size(); ++i) r[fixedIdx_[i]] -= s * fixedForce_[i];
-  for (const Elem& x : elems_) {
-    const int* ix = x.idx.data();
-    double Q[8], re[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    for (int i = 0; i < 8; ++i) Q[i] = z[ix[i]];
-    elementLoad(f_, x.half, x.inv_l0, s, Q, re);
-    for (int i = 0; i < 8; ++i) r[ix[i]] += re[i];
+  // −∂W_ext/∂Q over the stretched elements, W_ext = Σ_e (l/l0)(h/2) f·(q_a + q_b) (T-15),
+  // summed per domain (its elements share l = X_{i+1} − X_i and l0).
+  for (const DomainLoad& d : domains_) {
+    const double phi = s * (z[d.ia] - z[d.ib]) * d.inv_l0;
+    double w = 0.0;
+    const double* wt = d.weight.data();
+    for (const auto& [first, count] : d.runs) {  // contiguous: vectorized
+      double* __restrict rr = r + first;
+      const double* __restrict zz = z + first;
+      for (int k = 0; k < count; ++k) {
+        rr[k] -= phi * wt[k];
+        w += wt[k] * zz[k];
+      }
+      wt += count;
+    }
+    r[d.ia] -= s * w * d.inv_l0;
+    r[d.ib] += s * w * d.inv_l0;
   }
   for (const EndTerm& t : ends_)
     for (int c = 0; c < 3; ++c) r[t.iX] += t.sign * s * f_[c] * z[t.node[c]];

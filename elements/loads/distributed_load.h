@@ -36,8 +36,20 @@ class DistributedLoad final : public Load {
     double half;             ///< h/2
     double inv_l0;           ///< 1/l0
   };
+  /// The stretched elements of one domain, summed: l/l0 is the same for all of them, so
+  /// the residual is φ = (X_{i+1} − X_i)/l0 times constant nodal weights, and the
+  /// boundary rows a dot product of those weights with the nodal coordinates.
+  struct DomainLoad {
+    int ia = -1, ib = -1;  ///< unified indices of X_{i+1}, X_i
+    double inv_l0 = 0;     ///< 1/l0
+    /// Loaded coordinates in runs of consecutive unified indices (a node's three, and
+    /// neighbouring nodes'): first index, count; weight holds them all in that order.
+    std::vector<std::array<int, 2>> runs;
+    std::vector<double> weight;  ///< Σ over their elements of (h/2) f_c
+  };
   const Beam2D& beam_;
-  std::vector<Elem> elems_;  ///< the stretched elements (their load depends on Q_e)
+  std::vector<Elem> elems_;          ///< the stretched elements (their load depends on Q_e), for the tangent
+  std::vector<DomainLoad> domains_;  ///< the same elements by domain, for the residual
   /// The material elements' load, constant nodal forces (h/2) f summed per coordinate:
   /// r[fixedIdx_[i]] −= s · fixedForce_[i].
   std::vector<int> fixedIdx_;
