@@ -1,5 +1,7 @@
 // Newton's method for the algebraic systems of statics and of each time step, full or
-// modified (the iteration matrix is reused, across steps too, until convergence slows).
+// modified (the iteration matrix is reused, across steps too, until convergence slows;
+// where the linear solver has a border, the free boundaries' rows and columns are renewed
+// first and alone, docs/theory.md (T-65)).
 //
 // Convergence is judged on the increment, in the weighted max-norm
 //   ‖Δ‖ = max_i |Δ_i| / (atol + rtol |x_i|)   over the coordinate unknowns
