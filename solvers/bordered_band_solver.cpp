@@ -218,8 +218,7 @@ void BorderedBandSolver::formSchur() {
 }
 
 const std::vector<int>& BorderedBandSolver::borderUnknowns() const {
-  static const std::vector<int> none;
-  return fallbackActive_ || !factored_ ? none : border_;
+  return fallbackActive_ || !factored_ ? noBorder() : border_;
 }
 
 bool BorderedBandSolver::replaceBorder(const double* columns, int nq) {
@@ -227,10 +226,11 @@ bool BorderedBandSolver::replaceBorder(const double* columns, int nq) {
   const int ni = static_cast<int>(interior_.size()), m = st_.border, n = st_.n;
   for (int q = 0; q < m; ++q) {
     const double* c = columns + static_cast<std::ptrdiff_t>(q) * n;
+    const bool coordinate = border_[q] < nq;  // its row is the column's transpose
     for (int p = 0; p < ni; ++p) {
       const int i = interior_[p];
       AIB_(p, q) = c[i];
-      if (i < nq && border_[q] < nq) ABI_(q, p) = c[i];
+      if (coordinate && i < nq) ABI_(q, p) = c[i];
     }
     for (int r = 0; r < m; ++r) ABB_(r, q) = c[border_[r]];
   }
@@ -310,10 +310,7 @@ class AutoLinearSolver final : public LinearSolver {
   void solve(double* b) override { chosen_->solve(b); }
   FactorSize factorSize() const override { return chosen_ ? chosen_->factorSize() : FactorSize{}; }
   int determinantSign() const override { return chosen_->determinantSign(); }
-  const std::vector<int>& borderUnknowns() const override {
-    static const std::vector<int> none;
-    return chosen_ ? chosen_->borderUnknowns() : none;
-  }
+  const std::vector<int>& borderUnknowns() const override { return chosen_ ? chosen_->borderUnknowns() : noBorder(); }
   bool replaceBorder(const double* columns, int nq) override { return chosen_->replaceBorder(columns, nq); }
 
  private:

@@ -33,10 +33,7 @@ class LinearSolver {
   virtual int determinantSign() const = 0;
   /// Unknowns whose rows and columns replaceBorder can renew without factorizing the
   /// rest again (a bordered solver's dense border); empty for a solver without one.
-  virtual const std::vector<int>& borderUnknowns() const {
-    static const std::vector<int> none;
-    return none;
-  }
+  virtual const std::vector<int>& borderUnknowns() const { return noBorder(); }
   /// Renews the border of the last factorization (docs/theory.md (T-65)): `columns` holds,
   /// column-major with n rows, the new column of each borderUnknowns() entry; the border
   /// rows take their transposes over the first nq unknowns (the coordinates: exact where
@@ -47,6 +44,11 @@ class LinearSolver {
   virtual bool replaceBorder(const double* columns, int nq) { return false; }
 
  protected:
+  /// The empty border, for solvers without one (or without a factorization of their own).
+  static const std::vector<int>& noBorder() {
+    static const std::vector<int> none;
+    return none;
+  }
   int count_ = 0;
 };
 

@@ -6,6 +6,10 @@
 #include <limits>
 
 namespace slidebeam {
+namespace {
+// SLIDEBEAM_DEBUG_NEWTON=1 prints every iteration, new matrix and renewed border.
+const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
+}  // namespace
 
 NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind) : opt_(opt), linear_(makeLinearSolver(kind)) {}
 
@@ -21,7 +25,6 @@ double NewtonSolver::norm(const Eigen::VectorXd& dx, const Eigen::VectorXd& x, i
 }
 
 void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
-  static const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
   if (debug) std::fprintf(stderr, "  new iteration matrix\n");
   const CscMatrix& J = p.jacobian(x);
   if (!analyzed_) {
@@ -198,7 +201,6 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
     fresh_ = false;
   x0_ = x;
   const Eigen::VectorXd& x0 = x0_;
-  static const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
   // A stale matrix gets one retry from the start point with a fresh one.
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) {
@@ -215,6 +217,8 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
     // step asked for it, or at a stale matrix's stall.
     bool renewPending = attempt == 0 && borderNext_ && !fresh_, renewed = false;
     borderNext_ = false;
+    // A kept matrix whose border has not been renewed in this attempt, with a border to renew.
+    auto borderRenewable = [&] { return !fresh_ && !renewed && !linear_->borderUnknowns().empty(); };
     for (int it = 1; it <= opt_.maxIterations && !restart; ++it) {
       p.residual(x, r_);
       ++stats_.residuals;
@@ -283,7 +287,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         // free boundaries' columns change fastest, T-65), the whole matrix when a renewed
         // border has not helped enough.
         if (theta > opt_.refreshRate) {
-          if (!fresh_ && !renewed && !linear_->borderUnknowns().empty())
+          if (borderRenewable())
             borderNext_ = true;
           else
             refreshNext_ = true;
@@ -293,7 +297,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         // the third iteration on (the matrix of the start point of a strongly nonlinear
         // step; e.g. the moving-load bridge at v > 38 m/s crawled at θ ≈ 0.46 to the
         // iteration limit).
-        if (opt_.modified && theta > 0.2 && !fresh_ && !renewed && !linear_->borderUnknowns().empty()) {
+        if (opt_.modified && theta > 0.2 && borderRenewable()) {
           x += dx_;
           renewPending = true;
           prev = 0;

@@ -6,7 +6,6 @@
 #include "core/errors.h"
 
 namespace slidebeam {
-namespace {}  // namespace
 
 DistributedLoad::DistributedLoad(std::string name, const Beam2D& beam, int firstElement, int lastElement,
                                  std::array<double, 3> value, TimeFunctionPtr scale)
@@ -24,8 +23,11 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
   ends_.clear();
   elems_.clear();
   std::map<int, double> fixed;  // coordinate → constant force of the material elements
-  std::map<std::pair<int, int>, std::map<int, double>> byDomain;  // (X_{i+1}, X_i) → coordinate → weight
-  std::map<std::pair<int, int>, double> inverseL0;
+  struct Summed {
+    double inv_l0 = 0;
+    std::map<int, double> weights;  // coordinate → Σ (h/2) f_c
+  };
+  std::map<std::pair<int, int>, Summed> byDomain;  // (X_{i+1}, X_i) → its elements' load
   for (int e = e0_; e <= e1_; ++e) {
     const auto& el = beam_.element(e);
     const auto st = beam_.stretch(e);
@@ -43,19 +45,19 @@ void DistributedLoad::bind(const DofMap&, SparseAssembler& pattern) {
     x.idx[6] = st.ia;
     x.idx[7] = st.ib;
     x.inv_l0 = 1.0 / st.l0;
-    auto& weights = byDomain[{st.ia, st.ib}];
-    inverseL0[{st.ia, st.ib}] = x.inv_l0;
-    for (int i = 0; i < 6; ++i) weights[x.idx[i]] += x.half * f_[i % 3];
+    Summed& dom = byDomain[{st.ia, st.ib}];
+    dom.inv_l0 = x.inv_l0;
+    for (int i = 0; i < 6; ++i) dom.weights[x.idx[i]] += x.half * f_[i % 3];
     elems_.push_back(x);
     blocks_.push_back(pattern.addBlock(x.idx));
   }
   domains_.clear();
-  for (const auto& [key, weights] : byDomain) {
+  for (const auto& [key, dom] : byDomain) {
     DomainLoad d;
     d.ia = key.first;
     d.ib = key.second;
-    d.inv_l0 = inverseL0[key];
-    for (const auto& [i, w] : weights) {  // ascending: runs of consecutive indices
+    d.inv_l0 = dom.inv_l0;
+    for (const auto& [i, w] : dom.weights) {  // ascending: runs of consecutive indices
       if (d.runs.empty() || d.runs.back()[0] + d.runs.back()[1] != i) d.runs.push_back({i, 0});
       ++d.runs.back()[1];
       d.weight.push_back(w);

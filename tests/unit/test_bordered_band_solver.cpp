@@ -17,19 +17,27 @@ namespace {
 
 using test::toCsc;
 
-// `nodes` nodes of 3 coordinates coupled to their neighbours, one multiplier (numbered
-// after all coordinates, as the DofMap does) fixing the first coordinate of every
-// fifth node, and a last unknown coupled to every coordinate (the dense border).
-Eigen::MatrixXd beamChain(int nodes, unsigned seed) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const int nq = 3 * nodes, nl = nodes / 5, n = nq + nl + 1;
+// An n × n matrix holding `nodes` nodes of 3 coordinates (unknowns 0 … 3 nodes − 1)
+// coupled to their neighbours, and nodes / 5 multipliers from `firstMultiplier` on, each
+// fixing the first coordinate of every fifth node.
+Eigen::MatrixXd nodeChain(int nodes, int n, int firstMultiplier, std::mt19937& gen,
+                          std::uniform_real_distribution<double>& u) {
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
   for (int a = 0; a < nodes; ++a)
     for (int b = std::max(0, a - 1); b <= std::min(nodes - 1, a + 1); ++b)
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) A(3 * a + i, 3 * b + j) = u(gen) + (a == b && i == j ? 4.0 : 0.0);
-  for (int k = 0; k < nl; ++k) A(nq + k, 15 * k) = A(15 * k, nq + k) = 1.0 + 0.1 * k;
+  for (int k = 0; k < nodes / 5; ++k) A(firstMultiplier + k, 15 * k) = A(15 * k, firstMultiplier + k) = 1.0 + 0.1 * k;
+  return A;
+}
+
+// nodeChain with its multipliers numbered after all coordinates (as the DofMap does),
+// and a last unknown coupled to every coordinate (the dense border).
+Eigen::MatrixXd beamChain(int nodes, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nq = 3 * nodes, nl = nodes / 5, n = nq + nl + 1;
+  Eigen::MatrixXd A = nodeChain(nodes, n, nq, gen, u);
   for (int i = 0; i < nq; ++i) {
     A(n - 1, i) = 0.01 * u(gen);
     A(i, n - 1) = 0.01 * u(gen);
@@ -72,7 +80,7 @@ TEST(BorderedBandSolver, SolvesABeamChainWithMultipliersAndABorderToRoundOff) {
   }
 }
 
-// A chain as beamChain, but with the dense unknown a coordinate (numbered after the
+// nodeChain with the dense unknown a coordinate (numbered after the
 // nodes, before the multipliers, as a free boundary is) and a symmetric coupling to the
 // nodes; its row also has entries in the multipliers' columns.
 Eigen::MatrixXd borderedChain(int nodes, unsigned seed, int& nq) {
@@ -80,12 +88,7 @@ Eigen::MatrixXd borderedChain(int nodes, unsigned seed, int& nq) {
   std::uniform_real_distribution<double> u(-1, 1);
   const int nn = 3 * nodes, nl = nodes / 5, n = nn + 1 + nl;
   nq = nn + 1;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
-  for (int a = 0; a < nodes; ++a)
-    for (int b = std::max(0, a - 1); b <= std::min(nodes - 1, a + 1); ++b)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) A(3 * a + i, 3 * b + j) = u(gen) + (a == b && i == j ? 4.0 : 0.0);
-  for (int k = 0; k < nl; ++k) A(nq + k, 15 * k) = A(15 * k, nq + k) = 1.0 + 0.1 * k;
+  Eigen::MatrixXd A = nodeChain(nodes, n, nq, gen, u);
   for (int i = 0; i < nn; ++i) A(nn, i) = A(i, nn) = 0.01 * u(gen);
   for (int k = 0; k < nl; ++k) A(nn, nq + k) = A(nq + k, nn) = 0.5;
   A(nn, nn) = 2.0;
