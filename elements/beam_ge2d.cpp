@@ -65,14 +65,16 @@ std::vector<std::array<double, 2>> BeamGE2D::mesh(std::array<double, 2> a, std::
 void BeamGE2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
   bindNodes(dofs);
   blocks_.clear();
+  elemIdx_.resize(numElements());
   for (int e = 0; e < numElements(); ++e) {
-    int ix[6];
+    auto& ix = elemIdx_[e];
     for (int c = 0; c < 3; ++c) {
       ix[c] = index(elements_[e].a, c);
       ix[3 + c] = index(elements_[e].b, c);
     }
     blocks_.push_back(pattern.addBlock(ix));
   }
+  chain_.build(elemIdx_);
 }
 
 void BeamGE2D::addResidual(const Eval& ev, double* r) const { assembleResidual(ev, r, false); }
@@ -87,17 +89,8 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
       numElements(), 6, buffer_,
       [&](int e0, double* out) {  // four elements in the lanes of Pack4 (core/simd_pack.h)
         Pack4 q[6], qdd[6], re[6];
-        int idx[4][6];
-        for (int i = 0; i < 4; ++i)
-          for (int c = 0; c < 3; ++c) {
-            idx[i][c] = nodeIdx_[3 * elements_[e0 + i].a + c];
-            idx[i][3 + c] = nodeIdx_[3 * elements_[e0 + i].b + c];
-          }
-        const int* ix[4] = {idx[0], idx[1], idx[2], idx[3]};
-        for (int j = 0; j < 6; ++j) {
-          q[j] = Pack4::gather(ev.z, ix, j);
-          qdd[j] = Pack4::gather(ev.zdd, ix, j);
-        }
+        chain_.gather(e0, ev.z, &elemIdx_[e0], q);
+        chain_.gather(e0, ev.zdd, &elemIdx_[e0], qdd);
         const auto lanes = [&](const std::vector<double>& v) { return Pack4(v[e0], v[e0 + 1], v[e0 + 2], v[e0 + 3]); };
         const Pack4 h(elements_[e0].h, elements_[e0 + 1].h, elements_[e0 + 2].h, elements_[e0 + 3].h);
         const Pack4 beta = lanes(beta_), cb = lanes(cb_), sb = lanes(sb_);
@@ -112,12 +105,10 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
         kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
       },
       [&](int e, const double* re) {
-        const int* ia = &nodeIdx_[3 * elements_[e].a];
-        const int* ib = &nodeIdx_[3 * elements_[e].b];
-        for (int c = 0; c < 3; ++c) {
-          r[ia[c]] += magnitudes ? std::abs(re[c]) : re[c];
-          r[ib[c]] += magnitudes ? std::abs(re[3 + c]) : re[3 + c];
-        }
+        if (magnitudes)
+          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return std::abs(v); });
+        else
+          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return v; });
       });
 }
 

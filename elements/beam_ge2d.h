@@ -4,6 +4,10 @@
 // polygonal and circular-arc beams are possible. Displacements are global; θ is the
 // rotation from the reference configuration.
 #pragma once
+#include <array>
+#include <vector>
+
+#include "core/chain_layout.h"
 #include "elements/beam2d.h"
 #include "elements/beam_kernels.h"
 
@@ -42,6 +46,8 @@ class BeamGE2D final : public Beam2D {
   std::vector<std::array<double, 2>> ref_;
   std::vector<double> beta_, cb_, sb_;
   std::vector<BlockId> blocks_;
+  std::vector<std::array<int, 6>> elemIdx_;  // element e: node a's then node b's (u1, u2, θ) indices
+  ChainLayout<6> chain_;                     // elemIdx_ classified for the residual loop
   double irho_[3];
   mutable std::vector<double> buffer_;  // per-element results of the parallel loops
 };

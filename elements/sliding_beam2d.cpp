@@ -132,6 +132,7 @@ void SlidingBeam2D::bind(const DofMap& dofs, SparseAssembler& pattern) {
     ix[7] = boundaryIdx_[el.domain];
     blocks_[e] = pattern.addBlock(ix);
   }
+  chain_.build(elemIdx_);
 }
 
 void SlidingBeam2D::initialize(State& s) const {
@@ -154,13 +155,10 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
       numElements(), 8, buffer_,
       [&](int e0, double* out) {  // four elements in the lanes of Pack4 (core/simd_pack.h)
         Pack4 Q[8], Qd[8], Qdd[8], re[8];
-        const int* ix[4] = {elemIdx_[e0].data(), elemIdx_[e0 + 1].data(), elemIdx_[e0 + 2].data(),
-                            elemIdx_[e0 + 3].data()};
-        for (int j = 0; j < 8; ++j) {
-          Q[j] = Pack4::gather(ev.z, ix, j);
-          Qd[j] = Pack4::gather(ev.zd, ix, j);
-          Qdd[j] = Pack4::gather(ev.zdd, ix, j);
-        }
+        const auto* ix = &elemIdx_[e0];
+        chain_.gather(e0, ev.z, ix, Q);
+        chain_.gather(e0, ev.zd, ix, Qd);
+        chain_.gather(e0, ev.zdd, ix, Qdd);
         kernels::slidingResidual(consts4_[e0 / 4], section_, irho_, Q, Qd, Qdd, re, omit_);
         Pack4::toElements(re, 8, out);
       },
@@ -173,8 +171,10 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
         kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
       },
       [&](int e, const double* re) {
-        const auto& ix = elemIdx_[e];
-        for (int i = 0; i < 8; ++i) r[ix[i]] += magnitudes ? std::abs(re[i]) : re[i];
+        if (magnitudes)
+          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return std::abs(v); });
+        else
+          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return v; });
       });
 }
 

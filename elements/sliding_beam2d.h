@@ -10,6 +10,7 @@
 #pragma once
 #include <optional>
 
+#include "core/chain_layout.h"
 #include "elements/beam2d.h"
 #include "elements/sliding_element.h"
 
@@ -166,6 +167,7 @@ class SlidingBeam2D final : public Beam2D {
   CoordId boundary0_ = -1;
   std::vector<int> boundaryIdx_;
   std::vector<std::array<int, 8>> elemIdx_;
+  ChainLayout<8> chain_;  // elemIdx_ classified for the residual loop's gathers and scatters
   std::vector<BlockId> blocks_;
   double irho_[3];
   double ox_, oy_, cb_, sb_;
