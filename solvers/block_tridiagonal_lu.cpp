@@ -158,14 +158,27 @@ void backwardLevel(int s, int n, const double* g, double* bk, const double* xn) 
   }
 }
 
-// Dispatch on the two sizes: 3 and 4 fixed, anything else at run time.
+// Dispatch on the two sizes: 1 … 4 fixed (a node's coordinates, with or without its
+// multipliers; 1 on a rod whose nodes keep only u1), anything else at run time.
+template <template <int, int> class Kernel, int A, class... Args>
+void bySecondSize(int a, int b, Args... args) {
+  switch (b) {
+    case 1: return Kernel<A, 1>::run(a, b, args...);
+    case 2: return Kernel<A, 2>::run(a, b, args...);
+    case 3: return Kernel<A, 3>::run(a, b, args...);
+    case 4: return Kernel<A, 4>::run(a, b, args...);
+    default: return Kernel<0, 0>::run(a, b, args...);
+  }
+}
 template <template <int, int> class Kernel, class... Args>
 void bySizes(int a, int b, Args... args) {
-  if (a == 3 && b == 3) return Kernel<3, 3>::run(a, b, args...);
-  if (a == 3 && b == 4) return Kernel<3, 4>::run(a, b, args...);
-  if (a == 4 && b == 3) return Kernel<4, 3>::run(a, b, args...);
-  if (a == 4 && b == 4) return Kernel<4, 4>::run(a, b, args...);
-  Kernel<0, 0>::run(a, b, args...);
+  switch (a) {
+    case 1: return bySecondSize<Kernel, 1>(a, b, args...);
+    case 2: return bySecondSize<Kernel, 2>(a, b, args...);
+    case 3: return bySecondSize<Kernel, 3>(a, b, args...);
+    case 4: return bySecondSize<Kernel, 4>(a, b, args...);
+    default: return Kernel<0, 0>::run(a, b, args...);
+  }
 }
 template <int S, int P>
 struct Forward {
