@@ -40,9 +40,9 @@ struct FrameSpec {
     for (int c = 0; c < 3; ++c) body[c] = bodyCoords[c] >= 0 ? dofs.index(bodyCoords[c]) : -1;
   }
   /// The local offset at time t.
-  double offsetX(double t) const { return lx + (gx ? gx->eval(t).p : 0.0); }
-  double offsetY(double t) const { return ly + (gy ? gy->eval(t).p : 0.0); }
-  double angleAt(double t) const { return angle + (gangle ? gangle->eval(t).p : 0.0); }
+  double offsetX(double t) const { return lx + (gx ? gx->value(t) : 0.0); }
+  double offsetY(double t) const { return ly + (gy ? gy->value(t) : 0.0); }
+  double angleAt(double t) const { return angle + (gangle ? gangle->value(t) : 0.0); }
 };
 
 struct Eval;

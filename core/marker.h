@@ -73,7 +73,7 @@ void markerPose(const MarkerSpec& m, const S* q, double t, S& px, S& py, S& ang,
   using std::sin;
   const Attachment& h = m.host;
   const S zero = 0.0 * q[0];
-  S bx = zero + h.c[0] + (m.gx ? m.gx->eval(t).p : 0.0), by = zero + h.c[1] + (m.gy ? m.gy->eval(t).p : 0.0);
+  S bx = zero + h.c[0] + (m.gx ? m.gx->value(t) : 0.0), by = zero + h.c[1] + (m.gy ? m.gy->value(t) : 0.0);
   S a = zero + h.a0;
   for (int i = 0; i < 5; ++i) {
     if (h.coords[i] < 0) continue;

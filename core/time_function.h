@@ -19,7 +19,10 @@ class TimeFunction {
   virtual ~TimeFunction() = default;
   /// Evaluates at time `t` [s]. Throws InputError if the result is not finite.
   virtual TimeValue eval(double t) const = 0;
-  double operator()(double t) const { return eval(t).p; }
+  /// The value alone at `t` (constraint rows evaluated every Newton iteration need no
+  /// rates; an expression then skips the four evaluations of its finite differences).
+  virtual double value(double t) const { return eval(t).p; }
+  double operator()(double t) const { return value(t); }
 };
 
 using TimeFunctionPtr = std::shared_ptr<const TimeFunction>;
@@ -74,6 +77,7 @@ class ExpressionFunction final : public TimeFunction {
   ExpressionFunction(const std::string& position, const ParameterSet& params, const std::string& velocity = "",
                      const std::string& acceleration = "");
   TimeValue eval(double t) const override;
+  double value(double t) const override { return p_.at(t); }
 
  private:
   Expression p_;

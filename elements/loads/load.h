@@ -13,7 +13,7 @@ class Load : public Component {
 
  protected:
   /// Current factor: scale(t) · loadFactor.
-  double factor(const Eval& e) const { return (scale_ ? scale_->eval(e.t).p : 1.0) * e.loadFactor; }
+  double factor(const Eval& e) const { return (scale_ ? scale_->value(e.t) : 1.0) * e.loadFactor; }
 
  private:
   TimeFunctionPtr scale_;

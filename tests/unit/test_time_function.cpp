@@ -21,6 +21,16 @@ TEST(TimeFunction, ExpressionDerivativesByDifferencesAreAccurateForSmoothMotion)
   }
 }
 
+TEST(TimeFunction, TheValueAloneIsTheEvaluatedPositionAndRefusedWhereItIs) {
+  ParameterSet p;
+  ExpressionFunction f("t < 1 ? 0.2*(1 - cos(pi*t)) : 0.4", p), g("sqrt(1 - t)", p);
+  for (double t : {0.0, 0.37, 0.999, 1.0, 2.5}) EXPECT_EQ(f.value(t), f.eval(t).p) << t;
+  EXPECT_EQ(f(0.37), f.value(0.37));
+  EXPECT_THROW(g.value(2.0), NumericalError);  // not finite: an error, never a NaN
+  const LinearFunction h(1.0, 2.0);
+  EXPECT_EQ(h.value(3.0), 7.0);  // the default: eval's position
+}
+
 TEST(TimeFunction, AtTheEndOfItsDomainOneSidedDifferencesAreExactOrRefused) {
   ParameterSet p;
   // sqrt(t)^4 = t² is defined from t = 0 on: at and just after 0 the forward stencils
