@@ -62,32 +62,34 @@ inline void luSolve(int s, const double* lu, const int* perm, const double* invD
 
 }  // namespace
 
-void BlockTridiagonalLU::factorize(double relativeTiny) {
-  sign_ = 1;
-  double* col = work_.data();  // a column of A_k,k+1 and its solution
-  for (int k = 0; k < levels(); ++k) {
-    const int s = sizes_[k], p = size(k - 1), n = size(k + 1), o = start_[k];
-    double* lo = &values_[base_[k]];
+namespace {
+
+// One level of the factorization (the comment of the header): the rows' own scales, D_k's
+// update by the previous level's G, its LU with partial pivoting, and F_k, G_k solved
+// through it. Sizes s, p, n of the level and its neighbours fixed at compile time where
+// they are a node's 3 or 4 (the loops unrolled), else (0) at run time.
+template <int S, int P, int N>
+struct FactorLevel {
+  static void run(int s0, int p0, int n0, double relativeTiny, double* lo, const double* gp, int o, int* perm,
+                  double* invDiag, double* rowTiny, double* col, int& sign) {
+    const int s = S ? S : s0, p = S ? P : p0, n = S ? N : n0;
     double* d = lo + s * p;
     double* g = d + s * s;
     for (int r = 0; r < s; ++r) {  // the rows' own scales, before D_k is updated
       double m = 0.0;
-      for (const double* v = lo + r * p; v < lo + r * p + p; ++v) m = std::max(m, std::abs(*v));
-      for (const double* v = d + r * s; v < d + r * s + s; ++v) m = std::max(m, std::abs(*v));
-      for (const double* v = g + r * n; v < g + r * n + n; ++v) m = std::max(m, std::abs(*v));
-      rowTiny_[r] = relativeTiny * m;
+      for (int c = 0; c < p; ++c) m = std::max(m, std::abs(lo[r * p + c]));
+      for (int c = 0; c < s; ++c) m = std::max(m, std::abs(d[r * s + c]));
+      for (int c = 0; c < n; ++c) m = std::max(m, std::abs(g[r * n + c]));
+      rowTiny[r] = relativeTiny * m;
     }
-    if (p > 0) {  // D_k = A_kk − A_k,k−1 G_k−1, G_k−1 being p × s
-      const double* gp = &values_[base_[k - 1]] + p * (size(k - 2) + p);
+    if (p > 0)  // D_k = A_kk − A_k,k−1 G_k−1, G_k−1 being p × s
       for (int r = 0; r < s; ++r)
         for (int t = 0; t < p; ++t) {
           const double l = lo[r * p + t];
           if (l != 0.0)
             for (int c = 0; c < s; ++c) d[r * s + c] -= l * gp[t * s + c];
         }
-    }
     // LU of D_k in place with partial pivoting; perm[r] = the row of D_k now at r.
-    int* perm = &perm_[o];
     for (int r = 0; r < s; ++r) perm[r] = r;
     for (int j = 0; j < s; ++j) {
       // Partial pivoting on the entries as they are (pivots measured against their rows'
@@ -95,15 +97,15 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
       int piv = j;
       for (int r = j + 1; r < s; ++r)
         if (std::abs(d[r * s + j]) > std::abs(d[piv * s + j])) piv = r;
-      if (!(std::abs(d[piv * s + j]) > rowTiny_[perm[piv]])) throw SingularMatrixError("block pivot", o + perm[piv]);
+      if (!(std::abs(d[piv * s + j]) > rowTiny[perm[piv]])) throw SingularMatrixError("block pivot", o + perm[piv]);
       if (piv != j) {
         std::swap_ranges(d + j * s, d + j * s + s, d + piv * s);
         std::swap(perm[j], perm[piv]);
-        sign_ = -sign_;
+        sign = -sign;
       }
-      if (d[j * s + j] < 0) sign_ = -sign_;
+      if (d[j * s + j] < 0) sign = -sign;
       const double inv = 1.0 / d[j * s + j];
-      invDiag_[o + j] = inv;
+      invDiag[j] = inv;
       for (int r = j + 1; r < s; ++r) {
         const double l = d[r * s + j] * inv;
         d[r * s + j] = l;
@@ -115,15 +117,48 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
     auto solveColumns = [&](double* m, int width) {
       for (int c = 0; c < width; ++c) {
         for (int r = 0; r < s; ++r) col[r] = m[r * width + c];
-        if (s == 3)  // a node's coordinates: unrolled
-          luSolve<3>(s, d, perm, &invDiag_[o], col, col + s);
-        else
-          luSolve<0>(s, d, perm, &invDiag_[o], col, col + s);
+        luSolve<S>(s, d, perm, invDiag, col, col + s);
         for (int r = 0; r < s; ++r) m[r * width + c] = col[s + r];
       }
     };
     solveColumns(lo, p);
     solveColumns(g, n);
+  }
+};
+
+// The level kernel for sizes (s, p, n): every size 3 or 4 fixed, anything else at run time.
+template <int S, int P>
+void factorLevelN(int s, int p, int n, double relativeTiny, double* lo, const double* gp, int o, int* perm,
+                  double* invDiag, double* rowTiny, double* col, int& sign) {
+  if (n == 3) return FactorLevel<S, P, 3>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
+  if (n == 4) return FactorLevel<S, P, 4>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
+  FactorLevel<0, 0, 0>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
+}
+template <int S>
+void factorLevelP(int s, int p, int n, double relativeTiny, double* lo, const double* gp, int o, int* perm,
+                  double* invDiag, double* rowTiny, double* col, int& sign) {
+  if (p == 3) return factorLevelN<S, 3>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
+  if (p == 4) return factorLevelN<S, 4>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
+  FactorLevel<0, 0, 0>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
+}
+
+}  // namespace
+
+void BlockTridiagonalLU::factorize(double relativeTiny) {
+  sign_ = 1;
+  double* col = work_.data();  // a column of A_k,k+1 and its solution
+  for (int k = 0; k < levels(); ++k) {
+    const int s = sizes_[k], p = size(k - 1), n = size(k + 1), o = start_[k];
+    double* lo = &values_[base_[k]];
+    const double* gp = p > 0 ? &values_[base_[k - 1]] + p * (size(k - 2) + p) : nullptr;
+    int* perm = &perm_[o];
+    double* invDiag = &invDiag_[o];
+    if (s == 3)
+      factorLevelP<3>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, sign_);
+    else if (s == 4)
+      factorLevelP<4>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, sign_);
+    else
+      FactorLevel<0, 0, 0>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, sign_);
   }
 }
 
