@@ -209,6 +209,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       refresh(p, x);
     }
     double prev = 0;
+    int rated = 0;  // contraction rates measured with the current fresh matrix
     double eta = (attempt == 0 && opt_.trustPreviousRate) ? std::pow(std::max(eta_, 1e-8), 0.8) : 1.0;
     // γ of earlier solves, decaying: a calibration that is not renewed loosens slowly.
     double gammaStep = attempt == 0 ? 0.5 * gamma_ : 0.0;
@@ -283,10 +284,14 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
           continue;
         }
         eta = theta < 1.0 ? theta / (1.0 - theta) : 1e6;
-        // Slower than refreshRate: renew the border first where the solver has one (the
-        // free boundaries' columns change fastest, T-65), the whole matrix when a renewed
-        // border has not helped enough.
-        if (theta > opt_.refreshRate) {
+        // Slower than refreshRate and than twice the slowest rate of the last fresh matrix
+        // in its first solve: a new matrix for the next step, (T-66). The border first where
+        // the solver has one (the free boundaries' columns change fastest, T-65), the whole
+        // matrix when a renewed border has not helped enough. A fresh matrix is never
+        // replaced for being slow: where the step itself is that nonlinear, a new one
+        // would be too.
+        if (fresh_) freshRate_ = rated++ == 0 ? theta : std::max(freshRate_, theta);
+        if (!fresh_ && theta > std::max(opt_.refreshRate, 2.0 * freshRate_)) {
           if (borderRenewable())
             borderNext_ = true;
           else
@@ -301,6 +306,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
           x += dx_;
           renewPending = true;
           prev = 0;
+          rated = 0;
           eta = 1.0;
           continue;
         }
@@ -308,6 +314,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
           x += dx_;
           refresh(p, x);
           prev = 0;
+          rated = 0;
           eta = 1.0;
           continue;
         }

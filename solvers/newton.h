@@ -137,6 +137,7 @@ class NewtonSolver {
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
   bool borderNext_ = false;       // renew the border at the next solve (it converged slower than refreshRate)
   double eta_ = 1.0;              // contraction estimate carried between solves
+  double freshRate_ = 0.0;        // first contraction rate of the last fresh matrix
   double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
   int rows_ = -1;                 // rows of that matrix

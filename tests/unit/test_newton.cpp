@@ -135,15 +135,36 @@ TEST(Newton, ModifiedNewtonReusesTheMatrixAcrossSolvesWhileItContracts) {
   EXPECT_EQ(s.stats().jacobians, 1) << "a matrix that contracts fast is kept";
 }
 
-TEST(Newton, ModifiedNewtonRefreshesForTheNextSolveOnceThetaExceedsTheRefreshRate) {
+TEST(Newton, AStaleMatrixSlowerThanTheRefreshRateIsReplacedForTheNextSolve) {
   NewtonOptions o;
   NewtonSolver s(o, LinearSolverKind::Klu);
-  CubicProblem p(20, 1e-3, 0.01);  // 3c x² ≈ 1e-3 against 2 − 2cos: θ ≈ 0.03 > 0.02
+  CubicProblem p(20, 1e-3, 0.001);  // x small: the fresh matrix contracts at θ ≈ 3e-4
   Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
   s.solve(p, x);
-  EXPECT_EQ(s.stats().jacobians, 1);
+  ASSERT_EQ(s.stats().jacobians, 1);
+  p.b *= 10.0;  // x ≈ 0.5 (3c x² ≈ 1e-3 against 2 − 2cos): the kept matrix at θ ≈ 0.03
   s.solve(p, x);
-  EXPECT_EQ(s.stats().jacobians, 2) << "θ > refreshRate: a fresh matrix for the next solve";
+  EXPECT_EQ(s.stats().jacobians, 1) << "this solve ends with the kept matrix";
+  p.b *= 1.001;
+  s.solve(p, x);
+  EXPECT_EQ(s.stats().jacobians, 2) << "θ > refreshRate and > 2 θ_fresh: a new matrix for the next solve (T-66)";
+}
+
+TEST(Newton, AFreshMatrixSlowedByTheProblemsNonlinearityIsKept) {
+  NewtonOptions o;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  CubicProblem p(20, 1e-3, 0.01);  // θ ≈ 0.03 > refreshRate already with the fresh matrix
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
+  s.solve(p, x);
+  ASSERT_EQ(s.stats().jacobians, 1);
+  for (int step = 0; step < 3; ++step) {
+    p.b *= 1.001;  // nearby problems: the kept matrix contracts as a new one would (T-66)
+    s.solve(p, x);
+  }
+  EXPECT_EQ(s.stats().jacobians, 1);
+  Eigen::VectorXd r;
+  p.residual(x, r);
+  EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(Newton, ModifiedNewtonRefreshesAStaleMatrixThatContractsSlowly) {
