@@ -51,6 +51,14 @@ class SparseAssembler {
     for (int k = 0; k < nn; ++k)
       if (s[k] >= 0) v[s[k]] += local[k];
   }
+  /// Adds values[k] at entry local[k] (row + n·column) of block `b`: for a block whose few
+  /// nonzeros are known, instead of its whole n×n matrix.
+  void addEntries(BlockId b, std::span<const int> local, const double* values) {
+    const int* s = &slots_[b.offset];
+    double* v = A_.values.data();
+    for (std::size_t k = 0; k < local.size(); ++k)
+      if (const int slot = s[local[k]]; slot >= 0) v[slot] += values[k];
+  }
   int nUnknowns() const { return n_; }
 
  private:

@@ -1,6 +1,7 @@
 #include "elements/loads/distributed_load.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 
 #include "core/errors.h"
@@ -121,18 +122,30 @@ void DistributedLoad::addJacobian(const Eval& ev, const JacobianCoefficients& jc
   // (the AD of the same function cost as much as the beam's own at every new matrix):
   // with g_c = s (h/2) f_c / l0, ∂r_c/∂a = ∂r_{3+c}/∂a = −g_c, ∂r_c/∂b = ∂r_{3+c}/∂b = g_c,
   // and the transposed entries in the rows of a and b.
-  double Je[64];
-  std::fill(Je, Je + 64, 0.0);  // every element writes the same 24 entries; the rest stay 0
+  // The 24 entries of the 8 × 8 block (column-major), four per nodal row: (row, a),
+  // (a, row), (row, b), (b, row) with a, b the local slots 6, 7.
+  static constexpr auto local = [] {
+    std::array<int, 24> l{};
+    for (int row = 0, k = 0; row < 6; ++row) {
+      l[k++] = row + 8 * 6;
+      l[k++] = 6 + 8 * row;
+      l[k++] = row + 8 * 7;
+      l[k++] = 7 + 8 * row;
+    }
+    return l;
+  }();
+  double Je[24];
   std::size_t b = 0;
   for (const Elem& x : elems_) {
     for (int c = 0; c < 3; ++c) {
       const double g = jc.k * s * x.half * f_[c] * x.inv_l0;
       for (int row : {c, 3 + c}) {
-        Je[row + 8 * 6] = Je[6 + 8 * row] = -g;
-        Je[row + 8 * 7] = Je[7 + 8 * row] = g;
+        double* e = Je + 4 * row;
+        e[0] = e[1] = -g;
+        e[2] = e[3] = g;
       }
     }
-    J.add(blocks_[b++], Je);
+    J.addEntries(blocks_[b++], local, Je);
   }
   for (const EndTerm& t : ends_) {
     double Jt[16] = {0};

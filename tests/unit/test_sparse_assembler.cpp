@@ -67,6 +67,24 @@ TEST_F(SparseAssemblerTest, MatchesDenseAssemblyOverRepeatedAssemblies) {
   }
 }
 
+TEST_F(SparseAssemblerTest, EntriesAddedByPositionAreTheDenseBlocksWithZerosElsewhere) {
+  SparseAssembler S(n), T(n);
+  const BlockId bs = S.addBlock(blocks[1].idx), bt = T.addBlock(blocks[1].idx);  // {2, 3, 13, 4}: 13 driven
+  S.finalize();
+  T.finalize();
+  const std::vector<int> local = {0 + 4 * 1, 3 + 4 * 3, 2 + 4 * 0, 1 + 4 * 2};  // (0,1), (3,3), (2,0) driven, (1,2)
+  const double values[4] = {1.5, -2.0, 7.0, 0.25};
+  double block[16] = {0};
+  for (int k = 0; k < 4; ++k) block[local[k]] = values[k];
+  for (int pass = 0; pass < 2; ++pass) {
+    S.addEntries(bs, local, values);
+    T.add(bt, block);
+  }
+  EXPECT_EQ(dense(S.matrix()), dense(T.matrix()));
+  EXPECT_EQ(dense(S.matrix())(2, 3), 3.0);  // local (0, 1), twice
+  EXPECT_EQ(dense(S.matrix())(4, 4), -4.0);
+}
+
 TEST_F(SparseAssemblerTest, PatternHoldsDeclaredEntriesAndTheDiagonalOnly) {
   SparseAssembler S(n);
   for (const auto& b : blocks) S.addBlock(b.idx, b.shape);
