@@ -173,25 +173,18 @@ void TimeIntegrator::tryStep(State& s, double h) {
 }
 
 void TimeIntegrator::advance(State& s, double h, int depth) {
-  if (opt_.maxHalvings == 0) {  // no retry: no copy of the state needed
-    tryStep(s, h);
-    return;
-  }
-  // The step's start, to retry from: one buffer per halving depth, reused every step
-  // (no allocation after the first steps).
-  if (saved_.size() <= static_cast<std::size_t>(depth)) saved_.resize(depth + 1);
-  saved_[depth].first = s;
-  saved_[depth].second = acc_;
+  // tryStep leaves s and a_n as they were when it throws: the retry starts from them,
+  // with no copy of the state per step.
   try {
     tryStep(s, h);
     return;
   } catch (const ConvergenceError& e) {
-    if (depth >= opt_.maxHalvings)
+    if (depth >= opt_.maxHalvings) {
+      if (opt_.maxHalvings == 0) throw;
       throw ConvergenceError(std::string(e.what()) + " (after " + std::to_string(depth) + " step halvings)", e.record(),
                              e.time());
+    }
   }
-  s = saved_[depth].first;
-  acc_ = saved_[depth].second;
   predictorWeight_ = -1.0;  // retry from the predictor that does not extrapolate a_n
   ++stats_.halvings;
   advance(s, h / 2, depth + 1);

@@ -71,7 +71,8 @@ class TimeIntegrator {
     Eigen::ArrayXd p, bv, bq;
     Eigen::VectorXd full;
   };
-  /// One step of size h; throws ConvergenceError (s unchanged then) when Newton fails.
+  /// One step of size h; throws ConvergenceError when Newton fails, and then leaves s and
+  /// the pseudo-accelerations a_n as they were (the halving retries from them).
   void tryStep(State& s, double h);
   void advance(State& s, double h, int depth);
   System& sys_;
@@ -81,7 +82,6 @@ class TimeIntegrator {
   double predictorWeight_ = -1.0;  // c of the predictor (T-56), from the last step
   State work_;                     // the state being iterated on (kept to avoid allocations)
   StepBuffers buffers_;
-  std::vector<std::pair<State, Eigen::VectorXd>> saved_;  // start of the step at each halving depth, with a_n
   Eigen::VectorXd guess_;
   NewtonSolver newton_;
   mutable IntegratorStats stats_;

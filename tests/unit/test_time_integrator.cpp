@@ -176,5 +176,40 @@ TEST(HalvedSteps, EverySubstepIsReportedOnceAndInOrder) {
   EXPECT_EQ(static_cast<long>(inside.size()), ti.stats().halvings);
 }
 
+// A step that fails leaves the state and its pseudo-accelerations as they were: the
+// halved step then retries from them, and is the two half steps taken on their own.
+TEST(HalvedSteps, AHalvedStepIsTheTwoHalfStepsFromTheSameStart) {
+  Model m;
+  auto& mass = m.add<PointMass2D>("m", 1.0, 1.0, 0.0);
+  Attachment a;
+  a.coords = {mass.coord(0), mass.coord(1), -1, -1, -1};
+  a.G[0][0] = a.G[1][1] = 1;
+  m.add<SpringDamper>("s", MarkerSpec::ground(0, 0, 0), MarkerSpec::on(a, 0, 0, 0), 400.0, 0.0, 0.5);
+  m.finalize();
+  System& sys = m.system();
+  const auto run = [&](double dt, int halvings, int steps, long& halved) {
+    IntegratorOptions o;
+    o.dt = dt;
+    o.maxHalvings = halvings;
+    o.newton.maxIterations = 4;
+    TimeIntegrator ti(sys, o);
+    State s = sys.makeState(0.0);
+    s.zd[sys.dofs().index(mass.coord(1))] = 12.0;
+    ti.initialize(s);
+    for (int n = 0; n < steps; ++n) ti.step(s);
+    halved = ti.stats().halvings;
+    return s;
+  };
+  long halved = 0, none = 0;
+  const State whole = run(0.05, 1, 1, halved);
+  const State halves = run(0.025, 0, 2, none);
+  ASSERT_EQ(halved, 1) << "the case must halve its step once to test anything";
+  EXPECT_EQ(none, 0);
+  for (int i = 0; i < whole.z.size(); ++i) {
+    EXPECT_EQ(whole.z[i], halves.z[i]) << i;
+    EXPECT_EQ(whole.zd[i], halves.zd[i]) << i;
+  }
+}
+
 }  // namespace
 }  // namespace slidebeam
