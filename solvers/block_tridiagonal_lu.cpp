@@ -60,19 +60,39 @@ inline void luSolve(int s, const double* lu, const int* perm, const double* invD
   }
 }
 
-}  // namespace
-
-namespace {
+// Dispatch on the two sizes: 1 … 4 fixed (a node's coordinates, with or without its
+// multipliers; 1 on a rod whose nodes keep only u1), anything else at run time.
+template <template <int, int> class Kernel, int A, class... Args>
+void bySecondSize(int a, int b, Args... args) {
+  switch (b) {
+    case 1: return Kernel<A, 1>::run(a, b, args...);
+    case 2: return Kernel<A, 2>::run(a, b, args...);
+    case 3: return Kernel<A, 3>::run(a, b, args...);
+    case 4: return Kernel<A, 4>::run(a, b, args...);
+    default: return Kernel<0, 0>::run(a, b, args...);
+  }
+}
+template <template <int, int> class Kernel, class... Args>
+void bySizes(int a, int b, Args... args) {
+  switch (a) {
+    case 1: return bySecondSize<Kernel, 1>(a, b, args...);
+    case 2: return bySecondSize<Kernel, 2>(a, b, args...);
+    case 3: return bySecondSize<Kernel, 3>(a, b, args...);
+    case 4: return bySecondSize<Kernel, 4>(a, b, args...);
+    default: return Kernel<0, 0>::run(a, b, args...);
+  }
+}
 
 // One level of the factorization (the comment of the header): the rows' own scales, D_k's
 // update by the previous level's G, its LU with partial pivoting, and F_k, G_k solved
-// through it. Sizes s, p, n of the level and its neighbours fixed at compile time where
-// they are a node's 3 or 4 (the loops unrolled), else (0) at run time.
-template <int S, int P, int N>
+// through it. The sizes s, p of the level and the one before fixed at compile time as
+// bySizes dispatches them (the loops unrolled), else (0) at run time; n, the next
+// level's, counts columns only.
+template <int S, int P>
 struct FactorLevel {
-  static void run(int s0, int p0, int n0, double relativeTiny, double* lo, const double* gp, int o, int* perm,
-                  double* invDiag, double* rowTiny, double* col, int& sign) {
-    const int s = S ? S : s0, p = S ? P : p0, n = S ? N : n0;
+  static void run(int s0, int p0, int n, double relativeTiny, double* lo, const double* gp, int o, int* perm,
+                  double* invDiag, double* rowTiny, double* col, int* sign) {
+    const int s = S ? S : s0, p = S ? P : p0;
     double* d = lo + s * p;
     double* g = d + s * s;
     for (int r = 0; r < s; ++r) {  // the rows' own scales, before D_k is updated
@@ -101,9 +121,9 @@ struct FactorLevel {
       if (piv != j) {
         std::swap_ranges(d + j * s, d + j * s + s, d + piv * s);
         std::swap(perm[j], perm[piv]);
-        sign = -sign;
+        *sign = -*sign;
       }
-      if (d[j * s + j] < 0) sign = -sign;
+      if (d[j * s + j] < 0) *sign = -*sign;
       const double inv = 1.0 / d[j * s + j];
       invDiag[j] = inv;
       for (int r = j + 1; r < s; ++r) {
@@ -126,22 +146,6 @@ struct FactorLevel {
   }
 };
 
-// The level kernel for sizes (s, p, n): every size 3 or 4 fixed, anything else at run time.
-template <int S, int P>
-void factorLevelN(int s, int p, int n, double relativeTiny, double* lo, const double* gp, int o, int* perm,
-                  double* invDiag, double* rowTiny, double* col, int& sign) {
-  if (n == 3) return FactorLevel<S, P, 3>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
-  if (n == 4) return FactorLevel<S, P, 4>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
-  FactorLevel<0, 0, 0>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
-}
-template <int S>
-void factorLevelP(int s, int p, int n, double relativeTiny, double* lo, const double* gp, int o, int* perm,
-                  double* invDiag, double* rowTiny, double* col, int& sign) {
-  if (p == 3) return factorLevelN<S, 3>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
-  if (p == 4) return factorLevelN<S, 4>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
-  FactorLevel<0, 0, 0>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny, col, sign);
-}
-
 }  // namespace
 
 void BlockTridiagonalLU::factorize(double relativeTiny) {
@@ -153,20 +157,15 @@ void BlockTridiagonalLU::factorize(double relativeTiny) {
     const double* gp = p > 0 ? &values_[base_[k - 1]] + p * (size(k - 2) + p) : nullptr;
     int* perm = &perm_[o];
     double* invDiag = &invDiag_[o];
-    if (s == 3)
-      factorLevelP<3>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, sign_);
-    else if (s == 4)
-      factorLevelP<4>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, sign_);
-    else
-      FactorLevel<0, 0, 0>::run(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, sign_);
+    bySizes<FactorLevel>(s, p, n, relativeTiny, lo, gp, o, perm, invDiag, rowTiny_.data(), col, &sign_);
   }
 }
 
 namespace {
 
 // One level of the forward solve, w_k = D_k⁻¹ b_k − F_k w_k−1, and of the backward
-// solve, x_k −= G_k x_k+1; sizes fixed at compile time where they are a node's 3 or 4
-// (the loops unrolled: twice as fast as with sizes known at run time), else at run time.
+// solve, x_k −= G_k x_k+1; sizes fixed at compile time as bySizes dispatches them (the
+// loops unrolled: twice as fast as with sizes known at run time), else at run time.
 template <int S, int P>
 void forwardLevel(int s, int p, const double* f, const double* lu, const int* perm, const double* invDiag, double* bk,
                   const double* wp) {
@@ -193,28 +192,6 @@ void backwardLevel(int s, int n, const double* g, double* bk, const double* xn) 
   }
 }
 
-// Dispatch on the two sizes: 1 … 4 fixed (a node's coordinates, with or without its
-// multipliers; 1 on a rod whose nodes keep only u1), anything else at run time.
-template <template <int, int> class Kernel, int A, class... Args>
-void bySecondSize(int a, int b, Args... args) {
-  switch (b) {
-    case 1: return Kernel<A, 1>::run(a, b, args...);
-    case 2: return Kernel<A, 2>::run(a, b, args...);
-    case 3: return Kernel<A, 3>::run(a, b, args...);
-    case 4: return Kernel<A, 4>::run(a, b, args...);
-    default: return Kernel<0, 0>::run(a, b, args...);
-  }
-}
-template <template <int, int> class Kernel, class... Args>
-void bySizes(int a, int b, Args... args) {
-  switch (a) {
-    case 1: return bySecondSize<Kernel, 1>(a, b, args...);
-    case 2: return bySecondSize<Kernel, 2>(a, b, args...);
-    case 3: return bySecondSize<Kernel, 3>(a, b, args...);
-    case 4: return bySecondSize<Kernel, 4>(a, b, args...);
-    default: return Kernel<0, 0>::run(a, b, args...);
-  }
-}
 template <int S, int P>
 struct Forward {
   static void run(int s, int p, const double* lo, const double* lu, const int* perm, const double* invDiag, double* bk,
