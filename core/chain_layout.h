@@ -9,6 +9,7 @@
 // their indices. Either way each entry receives the same additions in the same order.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -64,7 +65,16 @@ class ChainLayout {
     else
       gatherAny(v, idx, out);
   }
-  /// r[ix[j]] += f(re[j]) for element e with indices ix.
+  /// r[ix[j]] += re[j], or |re[j]| with `magnitudes` (a residual's scale), for element e
+  /// with indices ix.
+  void scatter(int e, const Indices& ix, const double* re, double* r, bool magnitudes) const {
+    if (magnitudes)
+      scatter(e, ix, re, r, [](double v) { return std::abs(v); });
+    else
+      scatter(e, ix, re, r, [](double v) { return v; });
+  }
+
+ private:
   template <class F>
   void scatter(int e, const Indices& ix, const double* re, double* r, F&& f) const {
     if (element_[e]) {
@@ -76,7 +86,6 @@ class ChainLayout {
     }
   }
 
- private:
   std::vector<char> element_, group_;
 };
 

@@ -104,12 +104,7 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
         for (int i = 0; i < 6; ++i) re[i] = 0.0;
         kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
       },
-      [&](int e, const double* re) {
-        if (magnitudes)
-          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return std::abs(v); });
-        else
-          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return v; });
-      });
+      [&](int e, const double* re) { chain_.scatter(e, elemIdx_[e], re, r, magnitudes); });
 }
 
 void BeamGE2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {

@@ -170,12 +170,7 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
         for (int i = 0; i < 8; ++i) re[i] = 0.0;
         kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
       },
-      [&](int e, const double* re) {
-        if (magnitudes)
-          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return std::abs(v); });
-        else
-          chain_.scatter(e, elemIdx_[e], re, r, [](double v) { return v; });
-      });
+      [&](int e, const double* re) { chain_.scatter(e, elemIdx_[e], re, r, magnitudes); });
 }
 
 void SlidingBeam2D::addJacobian(const Eval& ev, const JacobianCoefficients& c, SparseAssembler& J) const {

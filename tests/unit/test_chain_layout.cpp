@@ -57,15 +57,17 @@ TEST_F(ChainedBeam, GathersReadWhatTheIndicesSay) {
 }
 
 TEST_F(ChainedBeam, ScattersAddTheSameValuesInTheSameOrder) {
-  std::vector<double> fast(51, 0.0), indexed(51, 0.0);
-  for (int e = 0; e < 13; ++e) {
-    double re[8];
-    for (int j = 0; j < 8; ++j) re[j] = std::sin(1.0 + e + 0.1 * j) * 1e3;
-    layout.scatter(e, idx[e], re, fast.data(), [](double x) { return -x; });
-    for (int j = 0; j < 8; ++j) indexed[idx[e][j]] += -re[j];
+  for (bool magnitudes : {false, true}) {
+    std::vector<double> fast(51, 0.0), indexed(51, 0.0);
+    for (int e = 0; e < 13; ++e) {
+      double re[8];
+      for (int j = 0; j < 8; ++j) re[j] = std::sin(1.0 + e + 0.1 * j) * 1e3;
+      layout.scatter(e, idx[e], re, fast.data(), magnitudes);
+      for (int j = 0; j < 8; ++j) indexed[idx[e][j]] += magnitudes ? std::abs(re[j]) : re[j];
+    }
+    for (int i = 0; i < 51; ++i) EXPECT_EQ(fast[i], indexed[i]) << "entry " << i;  // bit for bit
+    EXPECT_NE(fast[50], 0.0);                                                      // the prescribed entry
   }
-  for (int i = 0; i < 51; ++i) EXPECT_EQ(fast[i], indexed[i]) << "entry " << i;  // bit for bit
-  EXPECT_NE(fast[50], 0.0);                                                      // the prescribed entry
 }
 
 TEST(ChainLayout, AMeshWithFewerThanFourElementsHasNoGroups) {
@@ -75,7 +77,7 @@ TEST(ChainLayout, AMeshWithFewerThanFourElementsHasNoGroups) {
   layout.build(idx);
   std::vector<double> r(12, 0.0);
   const double re[6] = {1, 2, 3, 4, 5, 6};
-  for (int e = 0; e < 3; ++e) layout.scatter(e, idx[e], re, r.data(), [](double x) { return x; });
+  for (int e = 0; e < 3; ++e) layout.scatter(e, idx[e], re, r.data(), /*magnitudes=*/false);
   EXPECT_EQ(r[3], 4.0 + 1.0);  // node 1: element 0's b-end, element 1's a-end
   EXPECT_EQ(r[11], 6.0);
 }
