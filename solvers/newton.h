@@ -135,9 +135,9 @@ class NewtonSolver {
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
-  bool borderNext_ = false;       // renew the border at the next solve (it converged slower than refreshRate)
+  bool borderNext_ = false;       // renew the border at the next solve (it converged too slowly, T-66)
   double eta_ = 1.0;              // contraction estimate carried between solves
-  double freshRate_ = 0.0;        // first contraction rate of the last fresh matrix
+  double freshRate_ = 0.0;        // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
   double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
   int rows_ = -1;                 // rows of that matrix

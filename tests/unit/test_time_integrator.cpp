@@ -135,31 +135,43 @@ TEST_F(OscillatorTest, TrapezoidalRuleConservesEnergyOnALinearSystem) {
   EXPECT_GT(drift, 1e-4) << "generalized-α with ρ∞ < 1 dissipates: the check can fail";
 }
 
+// A point mass whirling on a stiff spring to ground (geometrically nonlinear: the
+// spring's direction turns): with Newton allowed few iterations, its steps halve.
+class HalvedSteps : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto& mass = m.add<PointMass2D>("m", 1.0, 1.0, 0.0);
+    Attachment a;
+    a.coords = {mass.coord(0), mass.coord(1), -1, -1, -1};
+    a.G[0][0] = a.G[1][1] = 1;
+    m.add<SpringDamper>("s", MarkerSpec::ground(0, 0, 0), MarkerSpec::on(a, 0, 0, 0), 400.0, 0.0, 0.5);
+    m.finalize();
+    vy = m.system().dofs().index(mass.coord(1));
+  }
+  /// The start state, whirling and stretching the spring, initialized for ti.
+  State start(TimeIntegrator& ti) {
+    State s = m.system().makeState(0.0);
+    s.zd[vy] = 12.0;
+    ti.initialize(s);
+    return s;
+  }
+  Model m;
+  int vy = -1;  // the index of the mass's y coordinate
+};
+
 // A step halving inserts states inside a nominal step; the integrator reports each of them
 // once, in order, to the sub-step observer (the energy account integrates work over
-// them, docs/theory.md §T-9), and never the nominal step's end. A point mass whirling on
-// a stiff spring to ground (geometrically nonlinear: the spring's direction turns), with
-// Newton allowed too few iterations for the full step, makes every step halve, most of
-// them more than once.
-TEST(HalvedSteps, EverySubstepIsReportedOnceAndInOrder) {
-  Model m;
-  auto& mass = m.add<PointMass2D>("m", 1.0, 1.0, 0.0);
-  Attachment a;
-  a.coords = {mass.coord(0), mass.coord(1), -1, -1, -1};
-  a.G[0][0] = a.G[1][1] = 1;
-  m.add<SpringDamper>("s", MarkerSpec::ground(0, 0, 0), MarkerSpec::on(a, 0, 0, 0), 400.0, 0.0, 0.5);
-  m.finalize();
-  System& sys = m.system();
+// them, docs/theory.md §T-9), and never the nominal step's end. With 3 Newton iterations
+// every step halves, most of them more than once.
+TEST_F(HalvedSteps, EverySubstepIsReportedOnceAndInOrder) {
   IntegratorOptions o;
   o.dt = 0.1;
   o.maxHalvings = 10;
   o.newton.maxIterations = 3;
-  TimeIntegrator ti(sys, o);
+  TimeIntegrator ti(m.system(), o);
   std::vector<double> inside;
   ti.setSubstepObserver([&](const State& x) { inside.push_back(x.t); });
-  State s = sys.makeState(0.0);
-  s.zd[sys.dofs().index(mass.coord(1))] = 12.0;  // whirls and stretches the spring
-  ti.initialize(s);
+  State s = start(ti);
   std::size_t seen = 0;
   for (int n = 1; n <= 40; ++n) {
     const double t0 = s.t;
@@ -178,24 +190,14 @@ TEST(HalvedSteps, EverySubstepIsReportedOnceAndInOrder) {
 
 // A step that fails leaves the state and its pseudo-accelerations as they were: the
 // halved step then retries from them, and is the two half steps taken on their own.
-TEST(HalvedSteps, AHalvedStepIsTheTwoHalfStepsFromTheSameStart) {
-  Model m;
-  auto& mass = m.add<PointMass2D>("m", 1.0, 1.0, 0.0);
-  Attachment a;
-  a.coords = {mass.coord(0), mass.coord(1), -1, -1, -1};
-  a.G[0][0] = a.G[1][1] = 1;
-  m.add<SpringDamper>("s", MarkerSpec::ground(0, 0, 0), MarkerSpec::on(a, 0, 0, 0), 400.0, 0.0, 0.5);
-  m.finalize();
-  System& sys = m.system();
+TEST_F(HalvedSteps, AHalvedStepIsTheTwoHalfStepsFromTheSameStart) {
   const auto run = [&](double dt, int halvings, int steps, long& halved) {
     IntegratorOptions o;
     o.dt = dt;
     o.maxHalvings = halvings;
     o.newton.maxIterations = 4;
-    TimeIntegrator ti(sys, o);
-    State s = sys.makeState(0.0);
-    s.zd[sys.dofs().index(mass.coord(1))] = 12.0;
-    ti.initialize(s);
+    TimeIntegrator ti(m.system(), o);
+    State s = start(ti);
     for (int n = 0; n < steps; ++n) ti.step(s);
     halved = ti.stats().halvings;
     return s;
