@@ -77,8 +77,10 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
 bool NewtonSolver::weightsMoved(const Eigen::VectorXd& x) const {
   // |w(x) − w(x_s)| ≤ rtol |x − x_s|: an O(n) bound instead of the O(nnz) product, against
   // the weights w(x_s) the scales were formed with.
-  const int n = absJ_.n;
-  return (opt_.rtol * (x.head(n) - scaleAt_).array().abs() > 0.1 * scaleWeight_.array()).any();
+  // As one vectorized maximum against the moves 0.1 w/rtol precomputed with the scales
+  // (Eigen's any() stops early but compares one entry at a time).
+  if (!(opt_.rtol > 0)) return false;  // w does not depend on x
+  return ((x.head(absJ_.n) - scaleAt_).array().abs() - scaleMove_.array()).maxCoeff() > 0.0;
 }
 
 double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
@@ -90,9 +92,10 @@ double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::Vecto
   if (eqScale_.size() != rows_ || weightsMoved(x)) {
     eqScale_.setZero(rows_);
     scaleAt_ = x.head(absJ_.n);
-    scaleWeight_.resize(absJ_.n);
+    scaleMove_.resize(absJ_.n);
     for (int j = 0; j < absJ_.n; ++j) {
-      const double w = scaleWeight_[j] = toleratedError(opt_, x[j]);
+      const double w = toleratedError(opt_, x[j]);
+      scaleMove_[j] = 0.1 * w / opt_.rtol;
       for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
     }
     // 1/R once per scale, so that each iteration multiplies (one pass) instead of dividing.

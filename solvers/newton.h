@@ -145,7 +145,7 @@ class NewtonSolver {
   Eigen::VectorXd inverseScale_;  // 1/R (R floored at the smallest normal double)
   bool zeroScale_ = false;        // some R_i = 0
   Eigen::VectorXd scaleAt_;       // the coordinates R was formed at
-  Eigen::VectorXd scaleWeight_;   // the weights w it was formed with
+  Eigen::VectorXd scaleMove_;     // 0.1 w/rtol with the weights w it was formed with: the moves that renew it
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   Eigen::VectorXd xp_, rp_;         // a perturbed iterate and its residual (T-65)
