@@ -6,7 +6,10 @@
 // element reads and writes six consecutive entries and four elements in a row fifteen,
 // with no index loads. Elements that break the chain (a node with a prescribed
 // coordinate, whose index lies among the driven ones; a closed ring's last element) use
-// their indices. Either way each entry receives the same additions in the same order.
+// their indices. Gathers read the same values either way. A chained group's scatter sums
+// the two elements' shares at each inner node (and the four at a shared boundary) before
+// adding them once: no addition then waits for the store of the one before it, and the
+// result differs from the element-by-element order only in rounding.
 #pragma once
 #include <array>
 #include <cmath>
@@ -73,8 +76,33 @@ class ChainLayout {
     else
       scatter(e, ix, re, r, [](double v) { return v; });
   }
+  /// The same for elements e0 … e0 + 3 (e0 a multiple of 4; idx = &idx[e0]), whose N
+  /// values each lie one after the other in re, `width` apart.
+  void scatterGroup(int e0, const Indices* idx, const double* re, int width, double* r, bool magnitudes) const {
+    if (magnitudes)
+      scatterGroup(e0, idx, re, width, r, [](double v) { return std::abs(v); });
+    else
+      scatterGroup(e0, idx, re, width, r, [](double v) { return v; });
+  }
 
  private:
+  template <class F>
+  void scatterGroup(int e0, const Indices* idx, const double* re, int width, double* r, F&& f) const {
+    if (!chainedGroup(e0)) {
+      for (int i = 0; i < 4; ++i) scatter(e0 + i, idx[i], re + i * width, r, f);
+      return;
+    }
+    const double *a = re, *b = re + width, *c = re + 2 * width, *d = re + 3 * width;
+    double* p = r + idx[0][0];  // the group's five nodes, fifteen consecutive entries
+    for (int j = 0; j < 3; ++j) {
+      p[j] += f(a[j]);
+      p[3 + j] += f(a[3 + j]) + f(b[j]);
+      p[6 + j] += f(b[3 + j]) + f(c[j]);
+      p[9 + j] += f(c[3 + j]) + f(d[j]);
+      p[12 + j] += f(d[3 + j]);
+    }
+    for (int j = 6; j < N; ++j) r[idx[0][j]] += (f(a[j]) + f(b[j])) + (f(c[j]) + f(d[j]));
+  }
   template <class F>
   void scatter(int e, const Indices& ix, const double* re, double* r, F&& f) const {
     if (element_[e]) {

@@ -13,17 +13,17 @@ constexpr int kParallelMinElements = 2000;
 
 /// Calls compute4(e0, out) for e0 = 0, 4, 8, … (elements e0 … e0 + 3 together; out holds
 /// their four results of `width` ≤ 64 doubles one after the other), compute(e, out) for
-/// the remaining n mod 4 (possibly concurrently), and then scatter(e, out) in element
-/// order, chunk by chunk.
-template <class Compute4, class Compute, class Scatter>
+/// the remaining n mod 4 (possibly concurrently), and then, in element order and chunk by
+/// chunk, scatter4(e0, out) for each group of four and scatter(e, out) for the rest.
+template <class Compute4, class Compute, class Scatter4, class Scatter>
 void forEachElement4(int n, int width, std::vector<double>& buffer, Compute4&& compute4, Compute&& compute,
-                     Scatter&& scatter) {
+                     Scatter4&& scatter4, Scatter&& scatter) {
   if (n < kParallelMinElements) {
     double local[4 * 64];
     int e = 0;
     for (; e + 4 <= n; e += 4) {
       compute4(e, local);
-      for (int i = 0; i < 4; ++i) scatter(e + i, local + i * width);
+      scatter4(e, local);
     }
     for (; e < n; ++e) {
       compute(e, local);
@@ -38,7 +38,8 @@ void forEachElement4(int n, int width, std::vector<double>& buffer, Compute4&& c
 #pragma omp parallel for schedule(static)
     for (int g = 0; g < groups; ++g) compute4(e0 + 4 * g, &buffer[static_cast<std::size_t>(4 * g) * width]);
     for (int i = 4 * groups; i < m; ++i) compute(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
-    for (int i = 0; i < m; ++i) scatter(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
+    for (int g = 0; g < groups; ++g) scatter4(e0 + 4 * g, &buffer[static_cast<std::size_t>(4 * g) * width]);
+    for (int i = 4 * groups; i < m; ++i) scatter(e0 + i, &buffer[static_cast<std::size_t>(i) * width]);
   }
 }
 
@@ -50,7 +51,11 @@ void forEachElement(int n, int width, std::vector<double>& buffer, Compute&& com
       [&](int e0, double* out) {
         for (int i = 0; i < 4; ++i) compute(e0 + i, out + i * width);
       },
-      compute, scatter);
+      compute,
+      [&](int e0, const double* out) {
+        for (int i = 0; i < 4; ++i) scatter(e0 + i, out + i * width);
+      },
+      scatter);
 }
 
 }  // namespace slidebeam

@@ -104,6 +104,7 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
         for (int i = 0; i < 6; ++i) re[i] = 0.0;
         kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
       },
+      [&](int e0, const double* re) { chain_.scatterGroup(e0, &elemIdx_[e0], re, 6, r, magnitudes); },
       [&](int e, const double* re) { chain_.scatter(e, elemIdx_[e], re, r, magnitudes); });
 }
 

@@ -170,6 +170,7 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
         for (int i = 0; i < 8; ++i) re[i] = 0.0;
         kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
       },
+      [&](int e0, const double* re) { chain_.scatterGroup(e0, &elemIdx_[e0], re, 8, r, magnitudes); },
       [&](int e, const double* re) { chain_.scatter(e, elemIdx_[e], re, r, magnitudes); });
 }
 

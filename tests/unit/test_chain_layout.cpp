@@ -1,10 +1,12 @@
-// ChainLayout (core/chain_layout.h): the contiguous gathers and scatters of a node chain
-// must read and write exactly what the indexed ones do, and only chains may take them.
+// ChainLayout (core/chain_layout.h): the contiguous gathers of a node chain must read
+// exactly what the indexed ones do, its scatters add the same values (a group's summed per
+// node first: the same to rounding), and only chains may take them.
 #include "core/chain_layout.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -67,6 +69,35 @@ TEST_F(ChainedBeam, ScattersAddTheSameValuesInTheSameOrder) {
     }
     for (int i = 0; i < 51; ++i) EXPECT_EQ(fast[i], indexed[i]) << "entry " << i;  // bit for bit
     EXPECT_NE(fast[50], 0.0);                                                      // the prescribed entry
+  }
+}
+
+TEST_F(ChainedBeam, AGroupScatterAddsWhatTheElementsDoToRounding) {
+  // Per node a group adds its two elements' shares (four at a boundary) in one sum; against
+  // the element-by-element additions only the order of rounding differs. Either order of a
+  // sum of m terms is within (m − 1) ε Σ|terms| of the exact sum, so the two agree to
+  // 2 (m − 1) ε Σ|terms| (m = 14 at the boundary that all 13 elements share).
+  for (bool magnitudes : {false, true}) {
+    std::vector<double> re(13 * 8), grouped(51, 0.0), single(51, 0.0), size(51, 0.0), terms(51, 0.0);
+    for (int e = 0; e < 13; ++e)
+      for (int j = 0; j < 8; ++j) re[8 * e + j] = std::sin(1.0 + e + 0.1 * j) * 1e3;
+    int e = 0;
+    for (; e + 4 <= 13; e += 4) layout.scatterGroup(e, &idx[e], &re[8 * e], 8, grouped.data(), magnitudes);
+    for (; e < 13; ++e) layout.scatter(e, idx[e], &re[8 * e], grouped.data(), magnitudes);
+    for (e = 0; e < 13; ++e) {
+      layout.scatter(e, idx[e], &re[8 * e], single.data(), magnitudes);
+      for (int j = 0; j < 8; ++j) {
+        size[idx[e][j]] += std::abs(re[8 * e + j]);
+        terms[idx[e][j]] += 1;
+      }
+    }
+    const double eps = std::numeric_limits<double>::epsilon();
+    for (int i = 0; i < 51; ++i)
+      EXPECT_NEAR(grouped[i], single[i], 2 * (terms[i] - 1) * eps * size[i])
+          << "entry " << i << (magnitudes ? " (magnitudes)" : "");
+    EXPECT_NE(grouped[3], 0.0);   // node 1, shared inside the chained group 0…3
+    EXPECT_NE(grouped[42], 0.0);  // the boundary the group shares
+    EXPECT_NE(grouped[50], 0.0);  // the prescribed entry, from the group that is not chained
   }
 }
 
