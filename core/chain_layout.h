@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/simd_pack.h"
@@ -76,32 +77,48 @@ class ChainLayout {
     else
       scatter(e, ix, re, r, [](double v) { return v; });
   }
-  /// The same for elements e0 … e0 + 3 (e0 a multiple of 4; idx = &idx[e0]), whose N
-  /// values each lie one after the other in re, `width` apart.
-  void scatterGroup(int e0, const Indices* idx, const double* re, int width, double* r, bool magnitudes) const {
+  /// The same for elements e0 … e0 + 3 (e0 a multiple of 4; idx = &idx[e0]), whose
+  /// values lie lane-major in re: re[4j + i] = value j of element e0 + i (Pack4::toLanes).
+  void scatterGroup(int e0, const Indices* idx, const double* re, double* r, bool magnitudes) const {
     if (magnitudes)
-      scatterGroup(e0, idx, re, width, r, [](double v) { return std::abs(v); });
+      scatterGroup(e0, idx, re, r, [](Pack4::V v) { return v < 0 ? -v : v; });
     else
-      scatterGroup(e0, idx, re, width, r, [](double v) { return v; });
+      scatterGroup(e0, idx, re, r, [](Pack4::V v) { return v; });
   }
 
  private:
   template <class F>
-  void scatterGroup(int e0, const Indices* idx, const double* re, int width, double* r, F&& f) const {
+  void scatterGroup(int e0, const Indices* idx, const double* re, double* r, F&& f) const {
+    Pack4::V v[N];
+    for (int j = 0; j < N; ++j) v[j] = f(Pack4::fromLanes(re + 4 * j).v);
     if (!chainedGroup(e0)) {
-      for (int i = 0; i < 4; ++i) scatter(e0 + i, idx[i], re + i * width, r, f);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < N; ++j) r[idx[i][j]] += v[j][i];
       return;
     }
-    const double *a = re, *b = re + width, *c = re + 2 * width, *d = re + 3 * width;
+    // Node k of the group (k = 0 … 4) receives element k's a-end (lanes of v[c]) and element
+    // k − 1's b-end (lanes of v[3 + c] moved up by one): S_c lane k, node 4 from v[3 + c]
+    // lane 3 alone. The 12 sums of nodes 0 … 3 interleaved (u1, u2, θ per node) are the 12
+    // consecutive entries from the group's first index, added as three vectors.
+    using V = Pack4::V;
+    using I = std::int64_t __attribute__((vector_size(32)));
+    const V zero = {0.0, 0.0, 0.0, 0.0};
+    V S[3];
+    for (int c = 0; c < 3; ++c) S[c] = v[c] + __builtin_shuffle(v[3 + c], zero, I{4, 0, 1, 2});
+    const V t01 = __builtin_shuffle(S[0], S[1], I{0, 4, 1, 5});  // S0_0 S1_0 S0_1 S1_1
+    const V t23 = __builtin_shuffle(S[0], S[1], I{2, 6, 3, 7});  // S0_2 S1_2 S0_3 S1_3
+    const V u = __builtin_shuffle(t01, S[2], I{3, 5, 0, 0});     // S1_1 S2_1 · ·
+    const V out[3] = {__builtin_shuffle(t01, S[2], I{0, 1, 4, 2}), __builtin_shuffle(u, t23, I{0, 1, 4, 5}),
+                      __builtin_shuffle(S[2], t23, I{2, 6, 7, 3})};
     double* p = r + idx[0][0];  // the group's five nodes, fifteen consecutive entries
-    for (int j = 0; j < 3; ++j) {
-      p[j] += f(a[j]);
-      p[3 + j] += f(a[3 + j]) + f(b[j]);
-      p[6 + j] += f(b[3 + j]) + f(c[j]);
-      p[9 + j] += f(c[3 + j]) + f(d[j]);
-      p[12 + j] += f(d[3 + j]);
+    for (int k = 0; k < 3; ++k) {
+      V x;
+      __builtin_memcpy(&x, p + 4 * k, sizeof x);
+      x += out[k];
+      __builtin_memcpy(p + 4 * k, &x, sizeof x);
     }
-    for (int j = 6; j < N; ++j) r[idx[0][j]] += (f(a[j]) + f(b[j])) + (f(c[j]) + f(d[j]));
+    for (int c = 0; c < 3; ++c) p[12 + c] += v[3 + c][3];
+    for (int j = 6; j < N; ++j) r[idx[0][j]] += (v[j][0] + v[j][1]) + (v[j][2] + v[j][3]);
   }
   template <class F>
   void scatter(int e, const Indices& ix, const double* re, double* r, F&& f) const {

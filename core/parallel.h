@@ -12,9 +12,10 @@ namespace slidebeam {
 constexpr int kParallelMinElements = 2000;
 
 /// Calls compute4(e0, out) for e0 = 0, 4, 8, … (elements e0 … e0 + 3 together; out holds
-/// their four results of `width` ≤ 64 doubles one after the other), compute(e, out) for
-/// the remaining n mod 4 (possibly concurrently), and then, in element order and chunk by
-/// chunk, scatter4(e0, out) for each group of four and scatter(e, out) for the rest.
+/// their 4·width doubles, width ≤ 64, in the layout that compute4 and scatter4 agree on),
+/// compute(e, out) for the remaining n mod 4 (possibly concurrently; width doubles), and
+/// then, in element order and chunk by chunk, scatter4(e0, out) for each group of four and
+/// scatter(e, out) for the rest.
 template <class Compute4, class Compute, class Scatter4, class Scatter>
 void forEachElement4(int n, int width, std::vector<double>& buffer, Compute4&& compute4, Compute&& compute,
                      Scatter4&& scatter4, Scatter&& scatter) {

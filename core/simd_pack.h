@@ -29,11 +29,15 @@ struct Pack4 {
   static Pack4 gather(const double* p, const Index* const idx[4], int j) {
     return Pack4(p[idx[0][j]], p[idx[1][j]], p[idx[2][j]], p[idx[3][j]]);
   }
-  /// Lane i of v[0 … width) as out[width·i … width·i + width): four elements' results,
-  /// one element after the other.
-  static void toElements(const Pack4* v, int width, double* out) {
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < width; ++j) out[width * i + j] = v[j].v[i];
+  /// v[0 … n) to out[4j + i] = lane i of v[j] (lane-major: each Pack4 as it is).
+  static void toLanes(const Pack4* v, int n, double* out) {
+    for (int j = 0; j < n; ++j) __builtin_memcpy(out + 4 * j, &v[j].v, sizeof(V));
+  }
+  /// The Pack4 at out + 4j of a lane-major array.
+  static Pack4 fromLanes(const double* p) {
+    Pack4 x;
+    __builtin_memcpy(&x.v, p, sizeof(V));
+    return x;
   }
   double operator[](int i) const { return v[i]; }
   double& operator[](int i) { return v[i]; }

@@ -95,7 +95,7 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
         const Pack4 h(elements_[e0].h, elements_[e0 + 1].h, elements_[e0 + 2].h, elements_[e0 + 3].h);
         const Pack4 beta = lanes(beta_), cb = lanes(cb_), sb = lanes(sb_);
         kernels::geResidual(section_, h, beta, cb, sb, irho_, q, qdd, re);
-        Pack4::toElements(re, 6, out);
+        Pack4::toLanes(re, 6, out);  // lane-major: scatterGroup reads the Pack4s as they are
       },
       [&](int e, double* re) {
         double q[6], qdd[6];
@@ -104,7 +104,7 @@ void BeamGE2D::assembleResidual(const Eval& ev, double* r, bool magnitudes) cons
         for (int i = 0; i < 6; ++i) re[i] = 0.0;
         kernels::geResidual(section_, elements_[e].h, beta_[e], cb_[e], sb_[e], irho_, q, qdd, re);
       },
-      [&](int e0, const double* re) { chain_.scatterGroup(e0, &elemIdx_[e0], re, 6, r, magnitudes); },
+      [&](int e0, const double* re) { chain_.scatterGroup(e0, &elemIdx_[e0], re, r, magnitudes); },
       [&](int e, const double* re) { chain_.scatter(e, elemIdx_[e], re, r, magnitudes); });
 }
 

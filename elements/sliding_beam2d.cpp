@@ -160,7 +160,7 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
         chain_.gather(e0, ev.zd, ix, Qd);
         chain_.gather(e0, ev.zdd, ix, Qdd);
         kernels::slidingResidual(consts4_[e0 / 4], section_, irho_, Q, Qd, Qdd, re, omit_);
-        Pack4::toElements(re, 8, out);
+        Pack4::toLanes(re, 8, out);  // lane-major: scatterGroup reads the Pack4s as they are
       },
       [&](int e, double* re) {
         double Q[8], Qd[8], Qdd[8];
@@ -170,7 +170,7 @@ void SlidingBeam2D::assembleResidual(const Eval& ev, double* r, bool magnitudes)
         for (int i = 0; i < 8; ++i) re[i] = 0.0;
         kernels::slidingResidual(consts_[e], section_, irho_, Q, Qd, Qdd, re, omit_);
       },
-      [&](int e0, const double* re) { chain_.scatterGroup(e0, &elemIdx_[e0], re, 8, r, magnitudes); },
+      [&](int e0, const double* re) { chain_.scatterGroup(e0, &elemIdx_[e0], re, r, magnitudes); },
       [&](int e, const double* re) { chain_.scatter(e, elemIdx_[e], re, r, magnitudes); });
 }
 

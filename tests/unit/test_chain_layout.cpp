@@ -82,7 +82,12 @@ TEST_F(ChainedBeam, AGroupScatterAddsWhatTheElementsDoToRounding) {
     for (int e = 0; e < 13; ++e)
       for (int j = 0; j < 8; ++j) re[8 * e + j] = std::sin(1.0 + e + 0.1 * j) * 1e3;
     int e = 0;
-    for (; e + 4 <= 13; e += 4) layout.scatterGroup(e, &idx[e], &re[8 * e], 8, grouped.data(), magnitudes);
+    for (; e + 4 <= 13; e += 4) {
+      double lanes[32];  // lane-major, as Pack4::toLanes writes the kernels' results
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 8; ++j) lanes[4 * j + i] = re[8 * (e + i) + j];
+      layout.scatterGroup(e, &idx[e], lanes, grouped.data(), magnitudes);
+    }
     for (; e < 13; ++e) layout.scatter(e, idx[e], &re[8 * e], grouped.data(), magnitudes);
     for (e = 0; e < 13; ++e) {
       layout.scatter(e, idx[e], &re[8 * e], single.data(), magnitudes);
