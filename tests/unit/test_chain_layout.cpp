@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -76,7 +77,7 @@ TEST_F(ChainedBeam, AGroupScatterAddsWhatTheElementsDoToRounding) {
   // Per node a group adds its two elements' shares (four at a boundary) in one sum; against
   // the element-by-element additions only the order of rounding differs. Either order of a
   // sum of m terms is within (m − 1) ε Σ|terms| of the exact sum, so the two agree to
-  // 2 (m − 1) ε Σ|terms| (m = 14 at the boundary that all 13 elements share).
+  // 2 (m − 1) ε Σ|terms| (m = 13 at the boundary that all 13 elements share).
   for (bool magnitudes : {false, true}) {
     std::vector<double> re(13 * 8), grouped(51, 0.0), single(51, 0.0), size(51, 0.0), terms(51, 0.0);
     for (int e = 0; e < 13; ++e)
@@ -98,7 +99,7 @@ TEST_F(ChainedBeam, AGroupScatterAddsWhatTheElementsDoToRounding) {
     }
     const double eps = std::numeric_limits<double>::epsilon();
     for (int i = 0; i < 51; ++i)
-      EXPECT_NEAR(grouped[i], single[i], 2 * (terms[i] - 1) * eps * size[i])
+      EXPECT_NEAR(grouped[i], single[i], 2 * std::max(terms[i] - 1, 0.0) * eps * size[i])
           << "entry " << i << (magnitudes ? " (magnitudes)" : "");
     EXPECT_NE(grouped[3], 0.0);   // node 1, shared inside the chained group 0…3
     EXPECT_NE(grouped[42], 0.0);  // the boundary the group shares
