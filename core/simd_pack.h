@@ -33,7 +33,7 @@ struct Pack4 {
   static void toLanes(const Pack4* v, int n, double* out) {
     for (int j = 0; j < n; ++j) __builtin_memcpy(out + 4 * j, &v[j].v, sizeof(V));
   }
-  /// The Pack4 at out + 4j of a lane-major array.
+  /// The Pack4 whose lanes are p[0 … 4): entry j of a lane-major array is fromLanes(out + 4j).
   static Pack4 fromLanes(const double* p) {
     Pack4 x;
     __builtin_memcpy(&x.v, p, sizeof(V));
