@@ -150,6 +150,32 @@ TEST(Newton, AStaleMatrixSlowerThanTheRefreshRateIsReplacedForTheNextSolve) {
   EXPECT_EQ(s.stats().jacobians, 2) << "θ > refreshRate and > 2 θ_fresh: a new matrix for the next solve (T-66)";
 }
 
+// (T-67): a kept matrix that contracts at θ ≈ 0.03, slower than the fresh one (θ ≈ 3e-4)
+// but faster than refreshRate, is bought anew once the solves and residuals it cost
+// beyond one each per solve add up to matrixCostInSolves.
+int matricesAfterNearbySolves(double matrixCost, int solves) {
+  NewtonOptions o;
+  o.refreshRate = 0.5;  // (T-66) alone would keep the matrix
+  o.matrixCostInSolves = matrixCost;
+  NewtonSolver s(o, LinearSolverKind::Klu);
+  CubicProblem p(20, 1e-3, 0.001);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
+  s.solve(p, x);
+  p.b *= 10.0;  // the kept matrix at θ ≈ 0.03 from here on
+  s.solve(p, x);
+  for (int k = 0; k < solves; ++k) {
+    p.b *= 1.0 + 1e-8;  // a first increment of ~30 tolerances: the fresh matrix would accept after one solve
+    s.solve(p, x);
+  }
+  return static_cast<int>(s.stats().jacobians);
+}
+
+TEST(Newton, AKeptMatrixIsReplacedOnceItsExtraSolvesCostANewOne) {
+  EXPECT_EQ(matricesAfterNearbySolves(0.0, 8), 1) << "rule off: (T-66) keeps the matrix";
+  EXPECT_EQ(matricesAfterNearbySolves(6.0, 1), 1) << "one solve's excess is below the cost";
+  EXPECT_GE(matricesAfterNearbySolves(6.0, 8), 2) << "the excess of eight solves buys a new matrix";
+}
+
 TEST(Newton, AFreshMatrixSlowedByTheProblemsNonlinearityIsKept) {
   NewtonOptions o;
   NewtonSolver s(o, LinearSolverKind::Klu);
