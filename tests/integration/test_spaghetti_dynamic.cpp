@@ -8,7 +8,9 @@
 #include <numeric>
 
 #include "output/energy_sensor.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/model_run.h"
+#include "tests/support/scene_fixture.h"
 
 namespace slidebeam {
 namespace {
@@ -78,6 +80,30 @@ TEST(SpaghettiDynamic, HalvingTheTimeStepChangesLittle) {
   // Measured 1.9e-6 m (3.2e-6 before issue 15): the trapezoidal rule is second order, so this difference is 3/4 of
   // the time-discretization error at dt = 5e-4 (docs/validation.md).
   EXPECT_LT(d, 1e-5);
+}
+
+// The accepted iterates against a run at tol = 1e-13 (issue 15's criterion): the tip at
+// t = 4 s within 1e-6 m. Newton's acceptance (T-57) and the shipped rent-or-buy rule
+// (T-67) trade iterations for iterate error; this is what they may not give away.
+TEST(SpaghettiDynamic, TheAcceptedIteratesMatchARunAtATightTolerance) {
+  std::string xml = test::slurp(test::sourcePath("models/paper/sliding_spaghetti.xml"));
+  const std::string dynamicEnd = "matrixCost=\"15\"/>";
+  const auto at = xml.find(dynamicEnd);
+  ASSERT_NE(at, std::string::npos) << "the shipped <dynamic> line changed";
+  xml.replace(at, dynamicEnd.size(), "matrixCost=\"15\" tol=\"1e-13\"/>");
+  Scene tight = test::sceneFromText(xml);
+  const auto& c = baseRun();
+  const auto f = test::runLoaded(tight);
+  ASSERT_EQ(f.size(), c.size());
+  const auto u1 = c.col("tip.u1"), u2 = c.col("tip.u2"), g1 = f.col("tip.u1"), g2 = f.col("tip.u2");
+  double history = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    history = std::max({history, std::abs(u1[i] - g1[i]), std::abs(u2[i] - g2[i])});
+  const double atEnd = std::max(std::abs(u1.back() - g1.back()), std::abs(u2.back() - g2.back()));
+  std::printf("[table] spaghetti tip vs tol = 1e-13: %.3e m at t = 4 s, %.3e m over the run\n", atEnd, history);
+  // Measured 4.9e-8 m at 4 s and 5.6e-7 m over the run (1.7e-7 m without (T-67);
+  // docs/performance.md, session 12).
+  EXPECT_LT(atEnd, 1e-6);
 }
 
 struct Balance {
