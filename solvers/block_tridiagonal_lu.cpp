@@ -206,17 +206,74 @@ struct Backward {
 
 }  // namespace
 
+// A run of levels of three unknowns after a level of three (a beam node's u1, u2, θ, the
+// shape of most of a chain): the same arithmetic as forwardLevel<3, 3> and
+// backwardLevel<3, 3>, with the neighbour's three values carried in registers from level
+// to level instead of stored and loaded again, which put a store-to-load forwarding on
+// the chain between the levels. The order of the additions is the loops'; how the
+// compiler fuses multiplies and adds may differ from theirs, so results agree to
+// round-off, not bit for bit.
+void BlockTridiagonalLU::forwardRunOfThrees(int k0, int k1, double* b) const {
+  const double* w = b + start_[k0] - 3;
+  double w0 = w[0], w1 = w[1], w2 = w[2];
+  for (int k = k0; k < k1; ++k) {
+    const double* f = &values_[base_[k]];
+    double* bk = b + start_[k];
+    double c[3];
+    luSolve<3>(3, f + 9, &perm_[start_[k]], &invDiag_[start_[k]], bk, c);
+    const double v0 = c[0] - f[0] * w0 - f[1] * w1 - f[2] * w2;
+    const double v1 = c[1] - f[3] * w0 - f[4] * w1 - f[5] * w2;
+    const double v2 = c[2] - f[6] * w0 - f[7] * w1 - f[8] * w2;
+    bk[0] = w0 = v0;
+    bk[1] = w1 = v1;
+    bk[2] = w2 = v2;
+  }
+}
+
+void BlockTridiagonalLU::backwardRunOfThrees(int k0, int k1, double* b) const {
+  const double* x = b + start_[k0 + 1];
+  double x0 = x[0], x1 = x[1], x2 = x[2];
+  for (int k = k0; k > k1; --k) {
+    const double* g = &values_[base_[k]] + 3 * (size(k - 1) + 3);
+    double* bk = b + start_[k];
+    const double v0 = bk[0] - (g[0] * x0 + g[1] * x1 + g[2] * x2);
+    const double v1 = bk[1] - (g[3] * x0 + g[4] * x1 + g[5] * x2);
+    const double v2 = bk[2] - (g[6] * x0 + g[7] * x1 + g[8] * x2);
+    bk[0] = x0 = v0;
+    bk[1] = x1 = v1;
+    bk[2] = x2 = v2;
+  }
+}
+
 void BlockTridiagonalLU::solve(double* b) const {
   require(maxSize_ <= kMaxLevelSize, "BlockTridiagonalLU::solve: levels of at most 64 unknowns");
-  for (int k = 0; k < levels(); ++k) {
+  const int m = levels();
+  auto three = [&](int k) { return k >= 0 && k < m && sizes_[k] == 3; };
+  for (int k = 0; k < m;) {
+    if (k > 0 && three(k) && three(k - 1)) {
+      int e = k;
+      while (three(e)) ++e;
+      forwardRunOfThrees(k, e, b);
+      k = e;
+      continue;
+    }
     const int s = sizes_[k], p = size(k - 1);
     const double* lo = &values_[base_[k]];
     double* bk = b + start_[k];
     bySizes<Forward>(s, p, lo, lo + s * p, &perm_[start_[k]], &invDiag_[start_[k]], bk, bk - p);
+    ++k;
   }
-  for (int k = levels() - 2; k >= 0; --k) {
+  for (int k = m - 2; k >= 0;) {
+    if (three(k) && three(k + 1)) {
+      int e = k;
+      while (three(e)) --e;  // the run k, k − 1, …, e + 1
+      backwardRunOfThrees(k, e, b);
+      k = e;
+      continue;
+    }
     const int s = sizes_[k], n = sizes_[k + 1];
     bySizes<Backward>(s, n, &values_[base_[k]] + s * (size(k - 1) + s), b + start_[k], b + start_[k + 1]);
+    --k;
   }
 }
 

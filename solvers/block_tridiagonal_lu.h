@@ -46,6 +46,10 @@ class BlockTridiagonalLU {
   // (s × s; its row order in perm_ and 1/U_rr in invDiag_ from start_[k]) and G_k (s × n),
   // with s, p, n the sizes of levels k, k − 1, k + 1.
   int size(int k) const { return k >= 0 && k < levels() ? sizes_[k] : 0; }
+  /// solve()'s forward pass over levels k0 … k1 − 1 and its backward pass over levels
+  /// k0, k0 − 1, … k1 + 1, all of three unknowns and each neighbour of three.
+  void forwardRunOfThrees(int k0, int k1, double* b) const;
+  void backwardRunOfThrees(int k0, int k1, double* b) const;
   std::vector<int> sizes_, start_, levelOf_, base_;
   std::vector<double> values_;
   std::vector<double> work_;  // a column of G_k while factorizing
