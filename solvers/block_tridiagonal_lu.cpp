@@ -206,54 +206,60 @@ struct Backward {
 
 }  // namespace
 
-// A run of levels of three unknowns after a level of three (a beam node's u1, u2, θ, the
-// shape of most of a chain): the same arithmetic as forwardLevel<3, 3> and
-// backwardLevel<3, 3>, with the neighbour's three values carried in registers from level
-// to level instead of stored and loaded again, which put a store-to-load forwarding on
-// the chain between the levels. The order of the additions is the loops'; how the
-// compiler fuses multiplies and adds may differ from theirs, so results agree to
-// round-off, not bit for bit.
-void BlockTridiagonalLU::forwardRunOfThrees(int k0, int k1, double* b) const {
-  const double* w = b + start_[k0] - 3;
-  double w0 = w[0], w1 = w[1], w2 = w[2];
+// A run of levels of S unknowns after a level of S (S = 3: a beam node's u1, u2, θ, the
+// shape of most of a chain; S = 1: a rod whose nodes keep only u1): the arithmetic of
+// forwardLevel<S, S> and backwardLevel<S, S>, with the neighbour's values carried in
+// registers from level to level instead of stored and loaded again, which put a
+// store-to-load forwarding on the chain between the levels. The order of the additions
+// is the loops'; how the compiler fuses multiplies and adds may differ from theirs, so
+// results agree to round-off, not bit for bit.
+template <int S>
+void BlockTridiagonalLU::forwardRun(int k0, int k1, double* b) const {
+  double w[S];
+  for (int j = 0; j < S; ++j) w[j] = b[start_[k0] - S + j];
   for (int k = k0; k < k1; ++k) {
     const double* f = &values_[base_[k]];
     double* bk = b + start_[k];
-    double c[3];
-    luSolve<3>(3, f + 9, &perm_[start_[k]], &invDiag_[start_[k]], bk, c);
-    const double v0 = c[0] - f[0] * w0 - f[1] * w1 - f[2] * w2;
-    const double v1 = c[1] - f[3] * w0 - f[4] * w1 - f[5] * w2;
-    const double v2 = c[2] - f[6] * w0 - f[7] * w1 - f[8] * w2;
-    bk[0] = w0 = v0;
-    bk[1] = w1 = v1;
-    bk[2] = w2 = v2;
+    double c[S];
+    luSolve<S>(S, f + S * S, &perm_[start_[k]], &invDiag_[start_[k]], bk, c);
+    for (int r = 0; r < S; ++r)
+      for (int j = 0; j < S; ++j) c[r] -= f[r * S + j] * w[j];
+    for (int r = 0; r < S; ++r) bk[r] = w[r] = c[r];
   }
 }
 
-void BlockTridiagonalLU::backwardRunOfThrees(int k0, int k1, double* b) const {
-  const double* x = b + start_[k0 + 1];
-  double x0 = x[0], x1 = x[1], x2 = x[2];
+template <int S>
+void BlockTridiagonalLU::backwardRun(int k0, int k1, double* b) const {
+  double x[S];
+  for (int j = 0; j < S; ++j) x[j] = b[start_[k0 + 1] + j];
   for (int k = k0; k > k1; --k) {
-    const double* g = &values_[base_[k]] + 3 * (size(k - 1) + 3);
+    const double* g = &values_[base_[k]] + S * (size(k - 1) + S);
     double* bk = b + start_[k];
-    const double v0 = bk[0] - (g[0] * x0 + g[1] * x1 + g[2] * x2);
-    const double v1 = bk[1] - (g[3] * x0 + g[4] * x1 + g[5] * x2);
-    const double v2 = bk[2] - (g[6] * x0 + g[7] * x1 + g[8] * x2);
-    bk[0] = x0 = v0;
-    bk[1] = x1 = v1;
-    bk[2] = x2 = v2;
+    double v[S];
+    for (int r = 0; r < S; ++r) {
+      double a = g[r * S] * x[0];
+      for (int c = 1; c < S; ++c) a += g[r * S + c] * x[c];
+      v[r] = bk[r] - a;
+    }
+    for (int r = 0; r < S; ++r) bk[r] = x[r] = v[r];
   }
 }
 
 void BlockTridiagonalLU::solve(double* b) const {
   require(maxSize_ <= kMaxLevelSize, "BlockTridiagonalLU::solve: levels of at most 64 unknowns");
   const int m = levels();
-  auto three = [&](int k) { return k >= 0 && k < m && sizes_[k] == 3; };
+  // Levels of one, two or three unknowns next to one of the same size run together.
+  auto runSize = [&](int k, int neighbour) {
+    const int s = sizes_[k];
+    return neighbour >= 0 && neighbour < m && sizes_[neighbour] == s && s <= 3 ? s : 0;
+  };
   for (int k = 0; k < m;) {
-    if (k > 0 && three(k) && three(k - 1)) {
-      int e = k;
-      while (three(e)) ++e;
-      forwardRunOfThrees(k, e, b);
+    if (const int s = runSize(k, k - 1)) {
+      int e = k + 1;
+      while (e < m && sizes_[e] == s) ++e;
+      if (s == 1) forwardRun<1>(k, e, b);
+      if (s == 2) forwardRun<2>(k, e, b);
+      if (s == 3) forwardRun<3>(k, e, b);
       k = e;
       continue;
     }
@@ -264,10 +270,12 @@ void BlockTridiagonalLU::solve(double* b) const {
     ++k;
   }
   for (int k = m - 2; k >= 0;) {
-    if (three(k) && three(k + 1)) {
-      int e = k;
-      while (three(e)) --e;  // the run k, k − 1, …, e + 1
-      backwardRunOfThrees(k, e, b);
+    if (const int s = runSize(k, k + 1)) {
+      int e = k - 1;
+      while (e >= 0 && sizes_[e] == s) --e;  // the run k, k − 1, …, e + 1
+      if (s == 1) backwardRun<1>(k, e, b);
+      if (s == 2) backwardRun<2>(k, e, b);
+      if (s == 3) backwardRun<3>(k, e, b);
       k = e;
       continue;
     }

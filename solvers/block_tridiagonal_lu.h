@@ -47,9 +47,11 @@ class BlockTridiagonalLU {
   // with s, p, n the sizes of levels k, k − 1, k + 1.
   int size(int k) const { return k >= 0 && k < levels() ? sizes_[k] : 0; }
   /// solve()'s forward pass over levels k0 … k1 − 1 and its backward pass over levels
-  /// k0, k0 − 1, … k1 + 1, all of three unknowns and each neighbour of three.
-  void forwardRunOfThrees(int k0, int k1, double* b) const;
-  void backwardRunOfThrees(int k0, int k1, double* b) const;
+  /// k0, k0 − 1, … k1 + 1, all of S unknowns and each neighbour of S.
+  template <int S>
+  void forwardRun(int k0, int k1, double* b) const;
+  template <int S>
+  void backwardRun(int k0, int k1, double* b) const;
   std::vector<int> sizes_, start_, levelOf_, base_;
   std::vector<double> values_;
   std::vector<double> work_;  // a column of G_k while factorizing
