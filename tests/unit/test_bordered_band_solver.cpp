@@ -181,7 +181,8 @@ Eigen::MatrixXd slenderArch(int nodes, double sigma) {
 }
 
 TEST(BorderedBandSolver, SolvesStiffIndefiniteBeamMatricesBackwardStably) {
-  // Backward error |A x − b| / (|A| |x| + |b|) at round-off (measured 8e-17 … 1e-22), and
+  // Backward error |A x − b| / (|A| |x| + |b|) at round-off (measured 3.9e-16, 7.4e-16 and
+  // 4.1e-21 for σ = 0, 1e3 and 1e6 in session 12; the bound 1e-15 is 4.5 ε), and
   // the determinant's sign that path following reads. (Explicitly inverted blocks, an
   // earlier version, passed here but lost the deep arch's limit point and the modes'
   // accuracy: tests/integration/test_path_following.cpp, test_modes_*.cpp.)
