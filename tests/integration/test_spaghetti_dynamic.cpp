@@ -101,8 +101,9 @@ TEST(SpaghettiDynamic, TheAcceptedIteratesMatchARunAtATightTolerance) {
     history = std::max({history, std::abs(u1[i] - g1[i]), std::abs(u2[i] - g2[i])});
   const double atEnd = std::max(std::abs(u1.back() - g1.back()), std::abs(u2.back() - g2.back()));
   std::printf("[table] spaghetti tip vs tol = 1e-13: %.3e m at t = 4 s, %.3e m over the run\n", atEnd, history);
-  // Measured 4.9e-8 m at 4 s and 5.6e-7 m over the run (1.7e-7 m without (T-67);
-  // docs/performance.md, session 12).
+  // Measured 6.4e-8 m at 4 s and 8.4e-7 m over the run (1.7e-7 m over the run without
+  // (T-67); two runs at tol = 1e-13 by different binaries differ by 1.7e-7 m over the run:
+  // the errors of single steps are amplified ~10⁴ on their way, docs/performance.md).
   EXPECT_LT(atEnd, 1e-6);
 }
 
