@@ -88,6 +88,12 @@ TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
     <dynamic dt="1e-3" tEnd="0.01" maxHalvings="60"/></scene>)"));
   EXPECT_EQ(h.code, 2) << h.err;
   EXPECT_NE(h.err.find("attribute 'maxHalvings': at most 20"), std::string::npos) << h.err;
+  const auto c = runCli(writeScene("<scene>" + kCantilever + R"(<fix beam="b" xi="0" coordinates="u1 u2 theta"/>
+    <dynamic dt="1e-3" tEnd="0.01" matrixCost="-3"/></scene>)"));
+  EXPECT_EQ(c.code, 2) << c.err;
+  EXPECT_NE(c.err.find(".xml:"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("<dynamic>: attribute 'matrixCost': must be a number of solves in [0, 1e9]"), std::string::npos)
+      << c.err;
 }
 
 // A domain that no guide answers for (the right span under a load driven past the
