@@ -134,9 +134,9 @@ void dynamicTag(const Tag& t, SceneBuilder& b) {
   if (o.maxHalvings > 20) t.fail("maxHalvings", "at most 20 (a step of dt/1e6)");
   o.newton.modified = t.choice("newton", {"modified", "full"}, "modified") == "modified";
   o.newton.refreshRate = t.positive("refreshRate", o.newton.refreshRate);
-  o.newton.matrixCostInSolves = t.number("matrixCost", o.newton.matrixCostInSolves);
-  if (!(o.newton.matrixCostInSolves >= 0) || o.newton.matrixCostInSolves > 1e9)
-    t.fail("matrixCost", "must be a number of solves in [0, 1e9] (0: off)");
+  o.newton.matrixCost = t.number("matrixCost", o.newton.matrixCost);
+  if (!(o.newton.matrixCost >= 0) || o.newton.matrixCost > 1e9)
+    t.fail("matrixCost", "must be a number of residuals and solves in [0, 1e9] (0: off)");
   newtonOptions(t, o.newton);
   o.linear = parseLinearSolverKind(t.choice("linearSolver", {"auto", "klu", "umfpack", "banded"}, "auto"));
   b.model().addDynamic(o, tEnd);

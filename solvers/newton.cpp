@@ -34,7 +34,7 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
   linear_->factorize(J);
   equationScales(J, p.numCoordinates());
   ++stats_.jacobians;
-  excessSolves_ = 0.0;
+  rentPaid_ = 0.0;
   haveMatrix_ = true;
   fresh_ = true;
   refreshNext_ = borderNext_ = false;
@@ -195,20 +195,22 @@ void NewtonSolver::checkScale(const Eigen::VectorXd& x, const Eigen::VectorXd& x
   }
 }
 
-// (T-67): a fresh matrix contracts the first increment Δ₁ at about θ_fresh, so where
-// θ_fresh ‖Δ₁‖ is within the residual test's safety it would have accepted after one
-// solve; every further solve of the kept matrix is rent paid for not buying a new one.
+// (T-67): a step costs at least one residual and one back substitution; what a kept
+// matrix's step costs beyond that is rent paid for not buying a new matrix. Not charged:
+// a step a fresh matrix would not have shortened (θ_fresh ‖Δ₁‖ beyond the residual
+// test's safety) and one whose following increment a fresh matrix would not have made
+// smaller (at most 2 θ_fresh ‖Δ₁‖).
 void NewtonSolver::chargeKeptMatrix(long work, double following) {
-  if (fresh_ || refreshNext_ || !(opt_.matrixCostInSolves > 0) || work <= 2) return;
+  if (fresh_ || refreshNext_ || !(opt_.matrixCost > 0) || work <= 2) return;
   const double freshFollowing = freshRate_ * firstIncrement_;
   if (freshFollowing > opt_.residualSafety || !(following > 2.0 * freshFollowing)) return;
-  excessSolves_ += static_cast<double>(work - 2);
-  if (excessSolves_ >= opt_.matrixCostInSolves) refreshNext_ = true;
+  rentPaid_ += static_cast<double>(work - 2);
+  if (rentPaid_ >= opt_.matrixCost) refreshNext_ = true;
 }
 
 void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
-  const long solves0 = stats_.iterations + stats_.residuals;
+  const long work0 = stats_.iterations + stats_.residuals;
   NewtonRecord fail;
   std::string reason;
   if (!opt_.modified || !haveMatrix_ || refreshNext_)
@@ -248,7 +250,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         checkScale(x, x0, nq, fail);
         eta_ = eta;
         gamma_ = gammaStep;
-        chargeKeptMatrix(stats_.iterations + stats_.residuals - solves0, it == 2 ? gammaStep * rho : secondIncrement_);
+        chargeKeptMatrix(stats_.iterations + stats_.residuals - work0, it == 2 ? gammaStep * rho : secondIncrement_);
         return;
       }
       if (!opt_.modified && it > 1) refresh(p, x);
@@ -345,7 +347,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         checkScale(x, x0, nq, fail);
         eta_ = eta;
         gamma_ = gammaStep;
-        chargeKeptMatrix(stats_.iterations + stats_.residuals - solves0, secondIncrement_);
+        chargeKeptMatrix(stats_.iterations + stats_.residuals - work0, secondIncrement_);
         return;
       }
       applyResolved(p, x, fail);  // an iterate the residual test may accept

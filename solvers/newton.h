@@ -74,12 +74,14 @@ struct NewtonOptions {
   /// The residual test accepts when γρ ≤ residualSafety: 0.1 keeps the dynamic spaghetti
   /// as close to a run at tol = 1e-13 as the increment test alone (docs/performance.md).
   double residualSafety = 0.1;
-  /// What a new iteration matrix costs, in solves (a residual and a back substitution
-  /// each): a kept matrix is replaced for the next solve once the solves it cost beyond
-  /// the one a fresh matrix would have needed add up to this (T-67, rent or buy). 10 is
-  /// the measured ratio on the dynamic spaghetti (0.3 ms against 32 µs,
-  /// docs/performance.md); 0 turns the rule off (only the rates of (T-66) decide).
-  double matrixCostInSolves = 0.0;
+  /// What a new iteration matrix costs, in residual evaluations and back substitutions
+  /// (each counted as one): a kept matrix is replaced for the next solve once the steps
+  /// it served have spent this much beyond one of each per step (T-67, rent or buy).
+  /// 0, the default, turns the rule off (only the rates of (T-66) decide): the ratio
+  /// depends on the model, and where the kept matrix is exact the rule buys matrices for
+  /// nothing. The dynamic spaghetti sets 15, its matrix (0.3 ms) against its residual
+  /// (19.5 µs; docs/performance.md, session 12).
+  double matrixCost = 0.0;
 };
 
 /// The tolerated error of an unknown of value x, w = atol + rtol |x| [m, rad]: the weight of
@@ -138,8 +140,10 @@ class NewtonSolver {
   /// Applies the accepted increment and throws ConvergenceError when what rounding lost
   /// of it leaves an equation out of balance (see the header comment).
   void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);
-  /// Books an accepted solve of a kept matrix that took `solves` back substitutions and
-  /// replaces the matrix for the next solve once the excess adds up to its cost (T-67).
+  /// Books an accepted solve of a kept matrix that took `work` residual evaluations and
+  /// back substitutions, the increment after the first being `following` (measured, or
+  /// the residual test's estimate), and replaces the matrix for the next solve once the
+  /// rent paid reaches its cost (T-67).
   void chargeKeptMatrix(long work, double following);
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
@@ -150,7 +154,7 @@ class NewtonSolver {
   double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
   double firstIncrement_ = 0.0;   // ‖Δ₁‖ of the current solve's first attempt (T-67)
   double secondIncrement_ = 0.0;  // ‖Δ₂‖ of the same (T-67)
-  double excessSolves_ = 0.0;     // solves the kept matrix cost beyond a fresh one's (T-67)
+  double rentPaid_ = 0.0;         // work the kept matrix cost beyond one residual and one solve per step (T-67)
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
   int rows_ = -1;                 // rows of that matrix
   Eigen::VectorXd eqScale_;       // R of (T-57)

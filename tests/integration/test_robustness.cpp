@@ -92,7 +92,8 @@ TEST(Robustness, RunawayInputsStopInsteadOfHanging) {
     <dynamic dt="1e-3" tEnd="0.01" matrixCost="-3"/></scene>)"));
   EXPECT_EQ(c.code, 2) << c.err;
   EXPECT_NE(c.err.find(".xml:"), std::string::npos) << c.err;
-  EXPECT_NE(c.err.find("<dynamic>: attribute 'matrixCost': must be a number of solves in [0, 1e9]"), std::string::npos)
+  EXPECT_NE(c.err.find("<dynamic>: attribute 'matrixCost': must be a number of residuals and solves in [0, 1e9]"),
+            std::string::npos)
       << c.err;
 }
 

@@ -152,11 +152,11 @@ TEST(Newton, AStaleMatrixSlowerThanTheRefreshRateIsReplacedForTheNextSolve) {
 
 // (T-67): a kept matrix that contracts at θ ≈ 0.03, slower than the fresh one (θ ≈ 3e-4)
 // but faster than refreshRate, is bought anew once the solves and residuals it cost
-// beyond one each per solve add up to matrixCostInSolves.
+// beyond one each per solve add up to matrixCost.
 int matricesAfterNearbySolves(double matrixCost, int solves) {
   NewtonOptions o;
   o.refreshRate = 0.5;  // (T-66) alone would keep the matrix
-  o.matrixCostInSolves = matrixCost;
+  o.matrixCost = matrixCost;
   NewtonSolver s(o, LinearSolverKind::Klu);
   CubicProblem p(20, 1e-3, 0.001);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(20);
