@@ -200,9 +200,10 @@ void NewtonSolver::checkScale(const Eigen::VectorXd& x, const Eigen::VectorXd& x
 // a step a fresh matrix would not have shortened (θ_fresh ‖Δ₁‖ beyond the residual
 // test's safety) and one whose following increment a fresh matrix would not have made
 // smaller (at most 2 θ_fresh ‖Δ₁‖).
-void NewtonSolver::chargeKeptMatrix(long work, double following) {
+void NewtonSolver::chargeKeptMatrix(long workBefore, double first, double following) {
+  const long work = stats_.iterations + stats_.residuals - workBefore;
   if (fresh_ || refreshNext_ || !(opt_.matrixCost > 0) || work <= 2) return;
-  const double freshFollowing = freshRate_ * firstIncrement_;
+  const double freshFollowing = freshRate_ * first;
   if (freshFollowing > opt_.residualSafety || !(following > 2.0 * freshFollowing)) return;
   rentPaid_ += static_cast<double>(work - 2);
   if (rentPaid_ >= opt_.matrixCost) refreshNext_ = true;
@@ -211,6 +212,7 @@ void NewtonSolver::chargeKeptMatrix(long work, double following) {
 void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
   const long work0 = stats_.iterations + stats_.residuals;
+  double firstIncrement = 0.0, secondIncrement = 0.0;  // of the first attempt (T-67)
   NewtonRecord fail;
   std::string reason;
   if (!opt_.modified || !haveMatrix_ || refreshNext_)
@@ -250,7 +252,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         checkScale(x, x0, nq, fail);
         eta_ = eta;
         gamma_ = gammaStep;
-        chargeKeptMatrix(stats_.iterations + stats_.residuals - work0, it == 2 ? gammaStep * rho : secondIncrement_);
+        chargeKeptMatrix(work0, firstIncrement, it == 2 ? gammaStep * rho : secondIncrement);
         return;
       }
       if (!opt_.modified && it > 1) refresh(p, x);
@@ -292,8 +294,8 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
             fail);
       }
       fail.increment = n;
-      if (attempt == 0 && it == 1) firstIncrement_ = n;
-      if (attempt == 0 && it == 2) secondIncrement_ = n;
+      if (attempt == 0 && it == 1) firstIncrement = n;
+      if (attempt == 0 && it == 2) secondIncrement = n;
       if (prev > 0) {  // prev = 0: first increment with this matrix
         const double theta = n / prev;
         // A stale matrix that stops contracting is refreshed. With a fresh matrix Newton
@@ -347,7 +349,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         checkScale(x, x0, nq, fail);
         eta_ = eta;
         gamma_ = gammaStep;
-        chargeKeptMatrix(stats_.iterations + stats_.residuals - work0, secondIncrement_);
+        chargeKeptMatrix(work0, firstIncrement, secondIncrement);
         return;
       }
       applyResolved(p, x, fail);  // an iterate the residual test may accept

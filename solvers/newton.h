@@ -140,11 +140,11 @@ class NewtonSolver {
   /// Applies the accepted increment and throws ConvergenceError when what rounding lost
   /// of it leaves an equation out of balance (see the header comment).
   void applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail);
-  /// Books an accepted solve of a kept matrix that took `work` residual evaluations and
-  /// back substitutions, the increment after the first being `following` (measured, or
-  /// the residual test's estimate), and replaces the matrix for the next solve once the
-  /// rent paid reaches its cost (T-67).
-  void chargeKeptMatrix(long work, double following);
+  /// Books an accepted solve of a kept matrix: its residual evaluations and back
+  /// substitutions since stats_ counted `workBefore` of them, its first increment `first`
+  /// and the one after it `following` (measured, or the residual test's estimate); replaces
+  /// the matrix for the next solve once the rent paid reaches its cost (T-67).
+  void chargeKeptMatrix(long workBefore, double first, double following);
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
@@ -152,8 +152,6 @@ class NewtonSolver {
   double eta_ = 1.0;              // contraction estimate carried between solves
   double freshRate_ = 0.0;        // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
   double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
-  double firstIncrement_ = 0.0;   // ‖Δ₁‖ of the current solve's first attempt (T-67)
-  double secondIncrement_ = 0.0;  // ‖Δ₂‖ of the same (T-67)
   double rentPaid_ = 0.0;         // work the kept matrix cost beyond one residual and one solve per step (T-67)
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
   int rows_ = -1;                 // rows of that matrix
