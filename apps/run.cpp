@@ -31,13 +31,13 @@ std::string statusJson(const std::string& status, const std::string& reason, dou
                        double wall, const std::string& scene, const std::string& csv, const std::string& pvd) {
   std::ostringstream body;
   char buf[512];
-  std::snprintf(
-      buf, sizeof buf,
-      "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
-      "  \"jacobianUpdates\": %ld,\n  \"borderUpdates\": %ld,\n  \"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n"
-      "  \"solverSeconds\": %.6g,\n",
-      t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.borderUpdates, c.halvings, wall,
-      c.solverSeconds);
+  std::snprintf(buf, sizeof buf,
+                "  \"time\": %.12g,\n  \"steps\": %ld,\n  \"loadSteps\": %ld,\n  \"newtonIterations\": %ld,\n"
+                "  \"jacobianUpdates\": %ld,\n  \"borderUpdates\": %ld,\n  \"residualEvaluations\": %ld,\n  "
+                "\"stepHalvings\": %ld,\n  \"wallSeconds\": %.6g,\n"
+                "  \"solverSeconds\": %.6g,\n",
+                t, c.steps, c.loadSteps, c.newtonIterations, c.jacobianUpdates, c.borderUpdates, c.residualEvaluations,
+                c.halvings, wall, c.solverSeconds);
   body << "{\n  \"status\": " << jsonString(status) << ",\n  \"reason\": " << jsonString(reason) << ",\n"
        << "  \"scene\": " << jsonString(scene) << ",\n"
        << buf;

@@ -117,6 +117,36 @@ void solverCases(benchmark::internal::Benchmark* b) {
       for (int kind : {0, 1}) b->Args({n, kind, model});
   b->Unit(benchmark::kMicrosecond);
 }
+// The axially moving beam at v0 = 0 (arg 0 = 0: the sliding beam of
+// models/paper/axially_moving_beam.xml) against its GEBT twin (1:
+// models/benchmarks/axially_moving_beam_gebt.xml), 128 elements each: the two halves of
+// a modified iteration side by side, which set the ratio of their runs' solver times.
+Setup movingBeamSetup(const benchmark::State& st) {
+  if (st.range(0) == 0)
+    return Setup(load("models/paper/axially_moving_beam.xml", {{"v0", "0"}}), LinearSolverKind::Auto);
+  return Setup(load("models/benchmarks/axially_moving_beam_gebt.xml"), LinearSolverKind::Auto);
+}
+void BM_MovingBeamResidual(benchmark::State& st) {
+  Setup u = movingBeamSetup(st);
+  for (auto _ : st) {
+    u.sc.model.system().residual(u.s.eval(), u.r);
+    benchmark::DoNotOptimize(u.r.data());
+  }
+}
+void BM_MovingBeamSolve(benchmark::State& st) {
+  Setup u = movingBeamSetup(st);
+  u.sc.model.system().residual(u.s.eval(), u.r);
+  const Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
+  Eigen::VectorXd x = b;
+  for (auto _ : st) {
+    x = b;
+    u.lin->solve(x.data());
+    benchmark::DoNotOptimize(x.data());
+  }
+  solverCounters(st, u);
+}
+BENCHMARK(BM_MovingBeamResidual)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MovingBeamSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SystemResidual)->Arg(600)->Arg(30000)->Arg(102000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinearSolve)->Apply(solverCases);
 BENCHMARK(BM_LinearFactorize)->Apply(solverCases);

@@ -56,50 +56,54 @@ void slidingResidual(const C& E, const BeamSection& p, const double* irho, const
   const S l = a - b, ld = ad - bd;
   const S inv_l = 1.0 / l;  // the only division
   const S inv_l0l = inv_l0 * inv_l;
-  const bool stretchRate = !(omit & kOmitStretchRate), coriolis = !(omit & kOmitCoriolis);
+  // The ablation switches as factors, so that the loop below has no branch.
+  const double stretchRate = (omit & kOmitStretchRate) ? 0.0 : 1.0, coriolis = (omit & kOmitCoriolis) ? 0.0 : 1.0;
   // Coefficient of n' g in r_q: −(ȧ² c_r − 2ȧḃ c_s + ḃ² c_t)/(l0 l).
   const S kR = -(ad * ad * E.cr - 2.0 * ad * bd * E.cs + bd * bd * E.ct) * inv_l0l;
-  S K = 0.0 * a, Kd = K, qddV = K, qddW = K, qdVqd = K, qdWqd = K, qdMqd = K;
+  // The factors of r_q that all three components share, per node k (T-17):
+  //   r_q,k = (h/6)[(l/l0)(M̂q̈)_k + (l̇/l0)(M̂q̇)_k] + G_k g + C_k ġ ± n_b D,
+  // with M̂ = [[2,1],[1,2]], G_k = (ä p_v,k − b̈ p_w,k)/l0 ∓ kR n_b, C_k = (ȧ p_v,k − ḃ p_w,k)/l0
+  // and D = (ȧ P_v(q̇) − ḃ P_w(q̇))/l0: the Coriolis term (V − Vᵀ)q̇ = p_v ġ − n'(p_v·q̇).
+  const S sl = l * inv_l0, sld = stretchRate * ld * inv_l0, kRnb = kR * nb, h6 = h * (1.0 / 6.0);
+  const S G0 = (add * E.pv[0] - bdd * E.pw[0]) * inv_l0 - kRnb, G1 = (add * E.pv[1] - bdd * E.pw[1]) * inv_l0 + kRnb;
+  const S adc = coriolis * ad * inv_l0, bdc = coriolis * bd * inv_l0;
+  const S C0 = adc * E.pv[0] - bdc * E.pw[0], C1 = adc * E.pv[1] - bdc * E.pw[1];
+  S K = 0.0 * a, Kd = K, qddV = K, qddW = K, qdVqd = K, qdWqd = K, qdMqd3 = K;
   for (int c = 0; c < 3; ++c) {
     const double I = irho[c];
     const S g = (q[3 + c] - q[c]) * nb, gd = (qd[3 + c] - qd[c]) * nb;
     const S Pvd = E.pv[0] * qd[c] + E.pv[1] * qd[3 + c], Pwd = E.pw[0] * qd[c] + E.pw[1] * qd[3 + c];
-    const S mqd0 = h / 6.0 * (2.0 * qd[c] + qd[3 + c]), mqd1 = h / 6.0 * (qd[c] + 2.0 * qd[3 + c]);
-    const S mqdd0 = h / 6.0 * (2.0 * qdd[c] + qdd[3 + c]), mqdd1 = h / 6.0 * (qdd[c] + 2.0 * qdd[3 + c]);
-    // r_q = (l/l0) M q̈ + (ä Vq − b̈ Wq)/l0 + (l̇/l0) M q̇ + [ȧ(V−Vᵀ) − ḃ(W−Wᵀ)] q̇/l0 − (ȧ²R − 2ȧḃS + ḃ²T) q/(l0 l)
-    S r0 = l * inv_l0 * mqdd0 + (add * E.pv[0] - bdd * E.pw[0]) * g * inv_l0 - kR * nb * g;
-    S r1 = l * inv_l0 * mqdd1 + (add * E.pv[1] - bdd * E.pw[1]) * g * inv_l0 + kR * nb * g;
-    if (stretchRate) {
-      r0 += ld * inv_l0 * mqd0;
-      r1 += ld * inv_l0 * mqd1;
-    }
-    if (coriolis) {  // (V − Vᵀ) q̇ = p_v ġ − n' (p_v·q̇)
-      r0 += (ad * (E.pv[0] * gd + nb * Pvd) - bd * (E.pw[0] * gd + nb * Pwd)) * inv_l0;
-      r1 += (ad * (E.pv[1] * gd - nb * Pvd) - bd * (E.pw[1] * gd - nb * Pwd)) * inv_l0;
-    }
-    r[c] += I * r0;
-    r[3 + c] += I * r1;
+    const S D = (adc * Pvd - bdc * Pwd) * nb;
+    const S u0 = sl * qdd[c] + sld * qd[c], u1 = sl * qdd[3 + c] + sld * qd[3 + c];
+    r[c] += I * (h6 * (2.0 * u0 + u1) + G0 * g + C0 * gd + D);
+    r[3 + c] += I * (h6 * (u0 + 2.0 * u1) + G1 * g + C1 * gd - D);
     // Scalars of r_a, r_b.
-    K += I * g * g;                                             // ρR = c_r K, ρS = c_s K, ρT = c_t K
-    Kd += I * gd * g;                                           // q̇ᵀRq = c_r Kd, ...
-    qddV += I * (E.pv[0] * qdd[c] + E.pv[1] * qdd[3 + c]) * g;  // q̈ᵀ V q
-    qddW += I * (E.pw[0] * qdd[c] + E.pw[1] * qdd[3 + c]) * g;  // q̈ᵀ W q
-    qdVqd += I * Pvd * gd;                                      // q̇ᵀ V q̇
-    qdWqd += I * Pwd * gd;                                      // q̇ᵀ W q̇
-    qdMqd += I * (qd[c] * mqd0 + qd[3 + c] * mqd1);             // q̇ᵀ M q̇
+    const S Ig = I * g, Igd = I * gd;
+    K += Ig * g;                                                          // ρR = c_r K, ρS = c_s K, ρT = c_t K
+    Kd += Ig * gd;                                                        // q̇ᵀRq = c_r Kd, ...
+    qddV += Ig * (E.pv[0] * qdd[c] + E.pv[1] * qdd[3 + c]);               // q̈ᵀ V q
+    qddW += Ig * (E.pw[0] * qdd[c] + E.pw[1] * qdd[3 + c]);               // q̈ᵀ W q
+    qdVqd += Igd * Pvd;                                                   // q̇ᵀ V q̇
+    qdWqd += Igd * Pwd;                                                   // q̇ᵀ W q̇
+    qdMqd3 += I * (qd[c] * (qd[c] + qd[3 + c]) + qd[3 + c] * qd[3 + c]);  // q̇ᵀ M q̇ = (h/3) this
   }
   // Internal forces, J = l0/l, current element length h l/l0.
   S f[6], W, lW;
-  internalForcesScaled(p, nb, 0.0, 1.0, 0.0, q, S(l0 * inv_l), S(h * l * inv_l0), f, W, lW);
+  internalForcesScaled(p, nb, 0.0, 1.0, 0.0, q, S(l0 * inv_l), S(h * sl), f, W, lW);
   for (int i = 0; i < 6; ++i) r[i] += f[i];
-  const S rR = E.cr * K, rS = E.cs * K, rT = E.ct * K;
-  const S inv_lll = inv_l0l * inv_l;
-  r[6] += qddV * inv_l0 + (rR * add - rS * bdd) * inv_l0l + (qdVqd - 0.5 * qdMqd) * inv_l0 +
-          2.0 * (ad * E.cr - bd * E.cs) * Kd * inv_l0l +
-          ((ad * bd - 0.5 * ad * ad) * rR - bd * bd * rS + 0.5 * bd * bd * rT) * inv_lll + lW * inv_l;
-  r[7] += -qddW * inv_l0 + (rT * bdd - rS * add) * inv_l0l - (qdWqd - 0.5 * qdMqd) * inv_l0 +
-          2.0 * (bd * E.ct - ad * E.cs) * Kd * inv_l0l +
-          (-0.5 * ad * ad * rR + ad * ad * rS + (0.5 * bd * bd - ad * bd) * rT) * inv_lll - lW * inv_l;
+  // (T-18), (T-19) with ρR, ρS, ρT = (c_r, c_s, c_t) K factored out.
+  const S hqdMqd = (h * (1.0 / 6.0)) * qdMqd3;  // ½ q̇ᵀ M q̇
+  const S lWl = lW * inv_l;
+  r[6] += (qddV + qdVqd - hqdMqd) * inv_l0 +
+          (K * (E.cr * add - E.cs * bdd) + 2.0 * (ad * E.cr - bd * E.cs) * Kd +
+           K * ((ad * bd - 0.5 * ad * ad) * E.cr - bd * bd * E.cs + 0.5 * bd * bd * E.ct) * inv_l) *
+              inv_l0l +
+          lWl;
+  r[7] += (hqdMqd - qddW - qdWqd) * inv_l0 +
+          (K * (E.ct * bdd - E.cs * add) + 2.0 * (bd * E.ct - ad * E.cs) * Kd +
+           K * (-0.5 * ad * ad * E.cr + ad * ad * E.cs + (0.5 * bd * bd - ad * bd) * E.ct) * inv_l) *
+              inv_l0l -
+          lWl;
 }
 
 /// Kinetic energy T_e = ½ Q̇ᵀ M_aug Q̇ (T-12) [J].

@@ -32,6 +32,7 @@ class CounterRecord {
     c_.newtonIterations += st.newton.iterations;
     c_.jacobianUpdates += st.newton.jacobians;
     c_.borderUpdates += st.newton.borderUpdates;
+    c_.residualEvaluations += st.newton.residuals;
   }
   void add(const PathStats& st) {
     c_.loadSteps += st.increments;
@@ -47,6 +48,7 @@ class CounterRecord {
     c_.newtonIterations += st.newton.iterations;
     c_.jacobianUpdates += st.newton.jacobians;
     c_.borderUpdates += st.newton.borderUpdates;
+    c_.residualEvaluations += st.newton.residuals;
   }
   const Solver& solver_;
   RunCounters& c_;

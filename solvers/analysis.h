@@ -19,6 +19,7 @@ namespace slidebeam {
 struct RunCounters {
   long steps = 0, newtonIterations = 0, jacobianUpdates = 0, loadSteps = 0, halvings = 0;
   long borderUpdates = 0;                 ///< kept matrices whose border alone was renewed (T-65)
+  long residualEvaluations = 0;           ///< of the Newton iterations (the border's columns included)
   long topologyEvents = 0;                ///< re-referencings, domain deaths and births (docs/theory.md §T-14)
   double transferEnergy = 0;              ///< [J] their total change of kinetic + strain energy
   std::vector<std::string> topologyLog;   ///< one line per change, "t = ...: ..." (at most 1000)
