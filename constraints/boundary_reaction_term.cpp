@@ -27,7 +27,7 @@ void BoundaryReactionTerm::kernel(const S* loc, double t, S* r) const {
   const S& lam = loc[BeamPoint::N];
   const S qb[3] = {0.0 * lam, 0.0 * lam, loc[BeamPoint::N + 1]};
   S ox, oy, ang;
-  kernels::framePose(*frame_, qb, t, ox, oy, ang);
+  kernels::framePose(*frame_, qb, frame_->offsetAt(t), ox, oy, ang);
   const S ab = ang - beta_;  // frame angle in the beam frame; normal n = (−sin, cos)
   const S g = -lam * (-sin(ab) * dU[0] + cos(ab) * dU[1]);
   r[12] += g * dX[0];

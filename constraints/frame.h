@@ -10,6 +10,13 @@
 
 namespace slidebeam {
 
+/// The frame's offset (lx, ly) [m] and angle la [rad] in its parent at one time, with
+/// cos la and sin la: evaluated once per residual or matrix of a component, not once per
+/// row (each evaluation runs the time functions; a guide has a row per node inside it).
+struct FrameOffset {
+  double lx = 0, ly = 0, la = 0, cos_la = 1, sin_la = 0;
+};
+
 struct FrameSpec {
   /// Local offset (lx, ly) [m] and angle [rad] in the parent frame (ground or body).
   double lx = 0, ly = 0, angle = 0;
@@ -43,28 +50,30 @@ struct FrameSpec {
   double offsetX(double t) const { return lx + (gx ? gx->value(t) : 0.0); }
   double offsetY(double t) const { return ly + (gy ? gy->value(t) : 0.0); }
   double angleAt(double t) const { return angle + (gangle ? gangle->value(t) : 0.0); }
+  /// All three at time t (frame.cpp).
+  FrameOffset offsetAt(double t) const;
 };
 
 struct Eval;
 
 namespace kernels {
 
-/// Origin (ox, oy) [m] and angle [rad] of the frame, global. qb = body (x, y, φ).
+/// Origin (ox, oy) [m] and angle [rad] of the frame, global, for the offset o at the
+/// current time. qb = body (x, y, φ).
 template <class S>
-void framePose(const FrameSpec& F, const S* qb, double t, S& ox, S& oy, S& ang) {
+void framePose(const FrameSpec& F, const S* qb, const FrameOffset& o, S& ox, S& oy, S& ang) {
   using std::cos;
   using std::sin;
-  const double lx = F.offsetX(t), ly = F.offsetY(t), la = F.angleAt(t);
   if (F.onBody()) {
     const S c = cos(qb[2]), s = sin(qb[2]);
-    ox = qb[0] + c * lx - s * ly;
-    oy = qb[1] + s * lx + c * ly;
-    ang = qb[2] + la;
+    ox = qb[0] + c * o.lx - s * o.ly;
+    oy = qb[1] + s * o.lx + c * o.ly;
+    ang = qb[2] + o.la;
     return;
   }
-  ox = 0.0 * qb[0] + lx;
-  oy = 0.0 * qb[0] + ly;
-  ang = 0.0 * qb[0] + la;
+  ox = 0.0 * qb[0] + o.lx;
+  oy = 0.0 * qb[0] + o.ly;
+  ang = 0.0 * qb[0] + o.la;
 }
 
 }  // namespace kernels

@@ -54,14 +54,17 @@ void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
 }
 
 void MovingSupport::addResidual(const Eval& e, double* r) const {
+  const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t k = 0; k < rows_.size(); ++k)
-    rowResidual<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k]}, pts_[k].idx.data(), e, r);
+    rowResidual<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k], o}, pts_[k].idx.data(), e, r);
   if (term_) reaction_.addResidual(e, r);
 }
 
 void MovingSupport::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
+  const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t k = 0; k < rows_.size(); ++k)
-    rowJacobian<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k]}, pts_[k].idx.data(), e, c, blocks_[k], J);
+    rowJacobian<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k], o}, pts_[k].idx.data(), e, c, blocks_[k],
+                                 J);
   if (term_) reaction_.addJacobian(e, c, J);
 }
 

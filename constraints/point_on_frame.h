@@ -32,14 +32,15 @@ struct PointOnFrame {
 
 namespace kernels {
 
-/// C and ∂C/∂x of one row; x = (u1, u2, θ, a, b, xb, yb, φb).
+/// C and ∂C/∂x of one row; x = (u1, u2, θ, a, b, xb, yb, φb); o = F.offsetAt(t).
 template <class S>
-void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kind, const S* x, double t, S& C, S* dC) {
+void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, const FrameOffset& o, FrameRowKind kind, const S* x,
+                     S& C, S* dC) {
   using std::cos;
   using std::sin;
   for (int i = 0; i < PointOnFrame::N - 1; ++i) dC[i] = 0.0 * x[0];
   S ox, oy, ang;
-  framePose(F, x + 5, t, ox, oy, ang);
+  framePose(F, x + 5, o, ox, oy, ang);
   if (kind == FrameRowKind::Rotation) {
     C = g.beta + x[2] - ang;
     dC[2] = 1.0 + 0.0 * x[0];
@@ -51,9 +52,19 @@ void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kin
   const S rb0 = X + x[0], rb1 = x[1];
   const S dx = ox - g.ox, dy = oy - g.oy;
   const S ob0 = g.cb * dx + g.sb * dy, ob1 = -g.sb * dx + g.cb * dy;
-  const S al = ang - g.beta;
-  const S e0 = ax ? S(cos(al)) : S(-sin(al));
-  const S e1 = ax ? S(sin(al)) : S(cos(al));
+  // The axis angle in the beam frame, al = ang − β. On ground it is the same for every
+  // state: cos and sin from those of la and β (no trigonometry per row).
+  S cal, sal;
+  if (F.onBody()) {
+    const S al = ang - g.beta;
+    cal = cos(al);
+    sal = sin(al);
+  } else {
+    cal = 0.0 * x[0] + (o.cos_la * g.cb + o.sin_la * g.sb);
+    sal = 0.0 * x[0] + (o.sin_la * g.cb - o.cos_la * g.sb);
+  }
+  const S e0 = ax ? cal : S(-sal);
+  const S e1 = ax ? sal : cal;
   C = e0 * (rb0 - ob0) + e1 * (rb1 - ob1);
   dC[0] = e0;
   dC[1] = e1;
@@ -61,11 +72,10 @@ void pointOnFrameRow(const PointOnFrame& g, const FrameSpec& F, FrameRowKind kin
   dC[4] = e0 * (1.0 - g.w);
   if (F.onBody()) {
     // ∂/∂(xb, yb) = −e·R(β)ᵀ; ∂/∂φ through the axis angle and the offset of the origin.
-    const S de0 = ax ? S(-sin(al)) : S(-cos(al));
-    const S de1 = ax ? S(cos(al)) : S(-sin(al));
+    const S de0 = ax ? S(-sal) : S(-cal);
+    const S de1 = ax ? cal : S(-sal);
     const S c = cos(x[7]), s = sin(x[7]);
-    const double lx = F.offsetX(t), ly = F.offsetY(t);
-    const S dox = -s * lx - c * ly, doy = c * lx - s * ly;
+    const S dox = -s * o.lx - c * o.ly, doy = c * o.lx - s * o.ly;
     dC[5] = -(e0 * g.cb - e1 * g.sb);
     dC[6] = -(e0 * g.sb + e1 * g.cb);
     const S dob0 = g.cb * dox + g.sb * doy, dob1 = -g.sb * dox + g.cb * doy;
@@ -81,14 +91,16 @@ inline SparseAssembler::Shape shapeFor(const FrameSpec& F) {
   return F.onBody() ? SparseAssembler::Shape::Dense : SparseAssembler::Shape::Arrow;
 }
 
-/// Kernel object for rowResidual / rowJacobian.
+/// Kernel object for rowResidual / rowJacobian, for the offset o of F at the time of the
+/// evaluation (rowResidual's t is not used again).
 struct PointOnFrameRow {
   const PointOnFrame& g;
   const FrameSpec& F;
   FrameRowKind kind;
+  const FrameOffset& o;
   template <class S>
-  void operator()(const S* x, double t, S& C, S* dC) const {
-    kernels::pointOnFrameRow(g, F, kind, x, t, C, dC);
+  void operator()(const S* x, double, S& C, S* dC) const {
+    kernels::pointOnFrameRow(g, F, o, kind, x, C, dC);
   }
 };
 

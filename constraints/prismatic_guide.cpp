@@ -87,30 +87,32 @@ void PrismaticGuide::bind(const DofMap& dofs, SparseAssembler& pattern) {
 }
 
 void PrismaticGuide::addResidual(const Eval& e, double* r) const {
+  const FrameOffset o = frame_.offsetAt(e.t);
   for (const auto& p : trans_)
-    rowResidual<PointOnFrame::N>(PointOnFrameRow{p, frame_, FrameRowKind::Transverse}, p.idx.data(), e, r);
+    rowResidual<PointOnFrame::N>(PointOnFrameRow{p, frame_, FrameRowKind::Transverse, o}, p.idx.data(), e, r);
   if (!outsideAlive()) {
     rowResidual<3>(TieRow{}, tie_.data(), e, r);
     return;
   }
-  rowResidual<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial}, axial_.idx.data(), e, r);
+  rowResidual<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial, o}, axial_.idx.data(), e, r);
   if (opt_.fixRotation)
-    rowResidual<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation}, rot_.idx.data(), e, r);
+    rowResidual<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation, o}, rot_.idx.data(), e, r);
   if (opt_.openingTerm) term_.addResidual(e, r);
 }
 
 void PrismaticGuide::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
+  const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t i = 0; i < trans_.size(); ++i)
-    rowJacobian<PointOnFrame::N>(PointOnFrameRow{trans_[i], frame_, FrameRowKind::Transverse}, trans_[i].idx.data(), e,
-                                 c, transBlocks_[i], J);
+    rowJacobian<PointOnFrame::N>(PointOnFrameRow{trans_[i], frame_, FrameRowKind::Transverse, o}, trans_[i].idx.data(),
+                                 e, c, transBlocks_[i], J);
   if (!outsideAlive()) {
     rowJacobian<3>(TieRow{}, tie_.data(), e, c, tieBlock_, J);
     return;
   }
-  rowJacobian<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial}, axial_.idx.data(), e, c,
+  rowJacobian<PointOnFrame::N>(PointOnFrameRow{axial_, frame_, FrameRowKind::Axial, o}, axial_.idx.data(), e, c,
                                axialBlock_, J);
   if (opt_.fixRotation)
-    rowJacobian<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation}, rot_.idx.data(), e, c,
+    rowJacobian<PointOnFrame::N>(PointOnFrameRow{rot_, frame_, FrameRowKind::Rotation, o}, rot_.idx.data(), e, c,
                                  rotBlock_, J);
   if (opt_.openingTerm) term_.addJacobian(e, c, J);
 }
@@ -166,7 +168,7 @@ namespace {
 double rowValue(const PointOnFrame& p, const FrameSpec& f, FrameRowKind kind, const Eval& e) {
   double x[PointOnFrame::N - 1], dC[PointOnFrame::N - 1], C = 0;
   for (int i = 0; i < PointOnFrame::N - 1; ++i) x[i] = p.idx[i] >= 0 ? e.z[p.idx[i]] : 0.0;
-  kernels::pointOnFrameRow(p, f, kind, x, e.t, C, dC);
+  kernels::pointOnFrameRow(p, f, f.offsetAt(e.t), kind, x, C, dC);
   return C;
 }
 

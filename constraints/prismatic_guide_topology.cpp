@@ -68,7 +68,7 @@ void PrismaticGuide::transferState(State& s) const {
     auto row = [&](double t, double& C, double* dC) {
       double x[N];
       for (int k = 0; k < N; ++k) x[k] = p.idx[k] >= 0 ? s.z[p.idx[k]] : 0.0;
-      kernels::pointOnFrameRow(p, frame_, FrameRowKind::Transverse, x, t, C, dC);
+      kernels::pointOnFrameRow(p, frame_, frame_.offsetAt(t), FrameRowKind::Transverse, x, C, dC);
     };
     double C, dC[N], Cp, Cm, unused[N];
     row(s.t, C, dC);
