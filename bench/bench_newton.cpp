@@ -73,13 +73,27 @@ BENCHMARK(BM_NewtonIterationModified)->Apply(sizes);
 namespace slidebeam::bench {
 namespace {
 
-// The two halves of a modified iteration, separately.
-void BM_SystemResidual(benchmark::State& st) {
-  Setup u(static_cast<int>(st.range(0)));
+// The two halves of a modified iteration, separately: the residual, and one solve with
+// the kept factorization.
+void timeResiduals(benchmark::State& st, Setup& u) {
   for (auto _ : st) {
     u.sc.model.system().residual(u.s.eval(), u.r);
     benchmark::DoNotOptimize(u.r.data());
   }
+}
+void timeSolves(benchmark::State& st, Setup& u) {
+  u.sc.model.system().residual(u.s.eval(), u.r);
+  const Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
+  Eigen::VectorXd x = b;
+  for (auto _ : st) {
+    x = b;
+    u.lin->solve(x.data());
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+void BM_SystemResidual(benchmark::State& st) {
+  Setup u(static_cast<int>(st.range(0)));
+  timeResiduals(st, u);
 }
 // One solve and one numeric factorization with KLU (arg 1 = 0) and the bordered block
 // solver (1), on the spaghetti's sliding beam (arg 2 = 0) or the cantilever of
@@ -96,14 +110,7 @@ void solverCounters(benchmark::State& st, const Setup& u) {
 }
 void BM_LinearSolve(benchmark::State& st) {
   Setup u = solverSetup(st);
-  u.sc.model.system().residual(u.s.eval(), u.r);
-  const Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
-  Eigen::VectorXd x = b;
-  for (auto _ : st) {
-    x = b;
-    u.lin->solve(x.data());
-    benchmark::DoNotOptimize(x.data());
-  }
+  timeSolves(st, u);
   solverCounters(st, u);
 }
 void BM_LinearFactorize(benchmark::State& st) {
@@ -128,21 +135,11 @@ Setup movingBeamSetup(const benchmark::State& st) {
 }
 void BM_MovingBeamResidual(benchmark::State& st) {
   Setup u = movingBeamSetup(st);
-  for (auto _ : st) {
-    u.sc.model.system().residual(u.s.eval(), u.r);
-    benchmark::DoNotOptimize(u.r.data());
-  }
+  timeResiduals(st, u);
 }
 void BM_MovingBeamSolve(benchmark::State& st) {
   Setup u = movingBeamSetup(st);
-  u.sc.model.system().residual(u.s.eval(), u.r);
-  const Eigen::VectorXd b = u.r.head(u.sc.model.system().nUnknowns());
-  Eigen::VectorXd x = b;
-  for (auto _ : st) {
-    x = b;
-    u.lin->solve(x.data());
-    benchmark::DoNotOptimize(x.data());
-  }
+  timeSolves(st, u);
   solverCounters(st, u);
 }
 BENCHMARK(BM_MovingBeamResidual)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
