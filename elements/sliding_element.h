@@ -92,7 +92,7 @@ void slidingResidual(const C& E, const BeamSection& p, const double* irho, const
   internalForcesScaled(p, nb, 0.0, 1.0, 0.0, q, S(l0 * inv_l), S(h * sl), f, W, lW);
   for (int i = 0; i < 6; ++i) r[i] += f[i];
   // (T-18), (T-19) with ρR, ρS, ρT = (c_r, c_s, c_t) K factored out.
-  const S hqdMqd = (h * (1.0 / 6.0)) * qdMqd3;  // ½ q̇ᵀ M q̇
+  const S hqdMqd = h6 * qdMqd3;  // ½ q̇ᵀ M q̇
   const S lWl = lW * inv_l;
   r[6] += (qddV + qdVqd - hqdMqd) * inv_l0 +
           (K * (E.cr * add - E.cs * bdd) + 2.0 * (ad * E.cr - bd * E.cs) * Kd +

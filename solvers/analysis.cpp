@@ -27,12 +27,15 @@ class CounterRecord {
   double outputSeconds = 0;
 
  private:
+  void addNewton(const NewtonStats& st) {
+    c_.newtonIterations += st.iterations;
+    c_.jacobianUpdates += st.jacobians;
+    c_.borderUpdates += st.borderUpdates;
+    c_.residualEvaluations += st.residuals;
+  }
   void add(const StaticStats& st) {
     c_.loadSteps += st.loadSteps;
-    c_.newtonIterations += st.newton.iterations;
-    c_.jacobianUpdates += st.newton.jacobians;
-    c_.borderUpdates += st.newton.borderUpdates;
-    c_.residualEvaluations += st.newton.residuals;
+    addNewton(st.newton);
   }
   void add(const PathStats& st) {
     c_.loadSteps += st.increments;
@@ -45,10 +48,7 @@ class CounterRecord {
   void add(const IntegratorStats& st) {
     c_.steps += st.steps;
     c_.halvings += st.halvings;
-    c_.newtonIterations += st.newton.iterations;
-    c_.jacobianUpdates += st.newton.jacobians;
-    c_.borderUpdates += st.newton.borderUpdates;
-    c_.residualEvaluations += st.newton.residuals;
+    addNewton(st.newton);
   }
   const Solver& solver_;
   RunCounters& c_;

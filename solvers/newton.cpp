@@ -240,6 +240,15 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
     borderNext_ = false;
     // A kept matrix whose border has not been renewed in this attempt, with a border to renew.
     auto borderRenewable = [&] { return !fresh_ && !renewed && !linear_->borderUnknowns().empty(); };
+    // The end of a converged solve: x accepted, the rates carried to the next one, the
+    // kept matrix charged with what this solve cost (T-67), given the increment that
+    // followed the first (measured, or the residual test's estimate of it).
+    auto accept = [&](double following) {
+      checkScale(x, x0, nq, fail);
+      eta_ = eta;
+      gamma_ = gammaStep;
+      chargeKeptMatrix(work0, firstIncrement, following);
+    };
     for (int it = 1; it <= opt_.maxIterations && !restart; ++it) {
       p.residual(x, r_);
       ++stats_.residuals;
@@ -249,10 +258,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // x is accepted as it is, without solving for that increment.
       const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
       if (opt_.residualTest && it > 1 && (rho == 0.0 || (gammaStep > 0 && gammaStep * rho <= opt_.residualSafety))) {
-        checkScale(x, x0, nq, fail);
-        eta_ = eta;
-        gamma_ = gammaStep;
-        chargeKeptMatrix(work0, firstIncrement, it == 2 ? gammaStep * rho : secondIncrement);
+        accept(it == 2 ? gammaStep * rho : secondIncrement);
         return;
       }
       if (!opt_.modified && it > 1) refresh(p, x);
@@ -346,10 +352,7 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // increment itself is far below it (round-off level).
       if (eta * n <= 1.0 || n <= 1e-3) {
         applyResolved(p, x, fail);
-        checkScale(x, x0, nq, fail);
-        eta_ = eta;
-        gamma_ = gammaStep;
-        chargeKeptMatrix(work0, firstIncrement, secondIncrement);
+        accept(secondIncrement);
         return;
       }
       applyResolved(p, x, fail);  // an iterate the residual test may accept
