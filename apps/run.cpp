@@ -53,6 +53,13 @@ std::string statusJson(const std::string& status, const std::string& reason, dou
     }
     body << (c.criticalPoints.empty() ? "],\n" : "\n  ],\n");
   }
+  // The audit of Newton's accepted iterates (SLIDEBEAM_AUDIT_NEWTON=1), when it ran.
+  if (c.auditedAccepts > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "  \"auditedAccepts\": %ld,\n  \"auditBeyondTolerance\": %ld,\n  \"auditMaxDistance\": %.6g,\n",
+                  c.auditedAccepts, c.auditBeyondTolerance, c.auditMaxDistance);
+    body << buf;
+  }
   // Topology events (docs/theory.md §T-14): how many, their energy change, and what each did.
   std::snprintf(buf, sizeof buf, "  \"topologyEvents\": %ld,\n  \"transferEnergy\": %.12g,\n  \"topologyLog\": [",
                 c.topologyEvents, c.transferEnergy);

@@ -39,6 +39,7 @@ Model slidingSpaghetti(const SpaghettiParameters& p) {
   IntegratorOptions dynamics;
   dynamics.scheme = IntegratorOptions::Scheme::Trapezoidal;
   dynamics.dt = p.dt;
+  dynamics.newton.matrixCost = 12;  // as the shipped scene: a new matrix for 12 residuals (T-67)
   m.addDynamic(dynamics, p.tEnd);
   m.output().vtkEvery = 0.05;
   return m;

@@ -32,6 +32,9 @@ class CounterRecord {
     c_.jacobianUpdates += st.jacobians;
     c_.borderUpdates += st.borderUpdates;
     c_.residualEvaluations += st.residuals;
+    c_.auditedAccepts += st.audited;
+    c_.auditBeyondTolerance += st.auditBeyond;
+    c_.auditMaxDistance = std::max(c_.auditMaxDistance, st.auditMax);
   }
   void add(const StaticStats& st) {
     c_.loadSteps += st.loadSteps;

@@ -18,8 +18,13 @@ namespace slidebeam {
 /// way whether an analysis completes or fails.
 struct RunCounters {
   long steps = 0, newtonIterations = 0, jacobianUpdates = 0, loadSteps = 0, halvings = 0;
-  long borderUpdates = 0;                 ///< kept matrices whose border alone was renewed (T-65)
-  long residualEvaluations = 0;           ///< of the Newton iterations (the border's columns included)
+  long borderUpdates = 0;        ///< kept matrices whose border alone was renewed (T-65)
+  long residualEvaluations = 0;  ///< of the Newton iterations (the border's columns included)
+  /// With NewtonOptions::auditAcceptance (SLIDEBEAM_AUDIT_NEWTON=1): accepted iterates
+  /// audited, those more than one tolerance from their step's solution, the largest
+  /// distance [tolerances of (T-35)].
+  long auditedAccepts = 0, auditBeyondTolerance = 0;
+  double auditMaxDistance = 0;
   long topologyEvents = 0;                ///< re-referencings, domain deaths and births (docs/theory.md §T-14)
   double transferEnergy = 0;              ///< [J] their total change of kinetic + strain energy
   std::vector<std::string> topologyLog;   ///< one line per change, "t = ...: ..." (at most 1000)

@@ -11,7 +11,10 @@ namespace {
 const bool debug = std::getenv("SLIDEBEAM_DEBUG_NEWTON") != nullptr;
 }  // namespace
 
-NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind) : opt_(opt), linear_(makeLinearSolver(kind)) {}
+NewtonSolver::NewtonSolver(NewtonOptions opt, LinearSolverKind kind)
+    : opt_(opt),
+      linear_(makeLinearSolver(kind)),
+      audit_(opt.auditAcceptance || std::getenv("SLIDEBEAM_AUDIT_NEWTON")) {}
 
 double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Eigen::VectorXd& x, int nq) {
   // Array expressions (vectorized; the loop with its division was 5 % of a cantilever's run).
@@ -33,6 +36,7 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
   }
   linear_->factorize(J);
   equationScales(J, p.numCoordinates());
+  if (opt_.residualTest) estimateAmplification(x, p.numCoordinates());
   ++stats_.jacobians;
   rentPaid_ = 0.0;
   haveMatrix_ = true;
@@ -84,25 +88,70 @@ bool NewtonSolver::weightsMoved(const Eigen::VectorXd& x) const {
   return ((x.head(absJ_.n) - scaleAt_).array().abs() - scaleMove_.array()).maxCoeff() > 0.0;
 }
 
-double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
-  if (rows_ != r.size()) return std::numeric_limits<double>::infinity();
+void NewtonSolver::formScales(const Eigen::VectorXd& x) {
   // (T-57): R_i = Σ_j |J_ij| w_j with the weights of the increment norm at x, the
   // residual of row i that coordinate errors of the tolerated size produce at most;
   // formed with each new matrix and again when the weights have moved by 10 % since
   // (between the steps of a smooth motion they move by far less).
-  if (eqScale_.size() != rows_ || weightsMoved(x)) {
-    eqScale_.setZero(rows_);
-    scaleAt_ = x.head(absJ_.n);
-    scaleMove_.resize(absJ_.n);
-    for (int j = 0; j < absJ_.n; ++j) {
-      const double w = toleratedError(opt_, x[j]);
-      scaleMove_[j] = 0.1 * w / opt_.rtol;
-      for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
+  if (eqScale_.size() == rows_ && !weightsMoved(x)) return;
+  eqScale_.setZero(rows_);
+  scaleAt_ = x.head(absJ_.n);
+  scaleMove_.resize(absJ_.n);
+  termScale_.setZero(rows_);
+  for (int j = 0; j < absJ_.n; ++j) {
+    const double w = toleratedError(opt_, x[j]), ax = std::abs(x[j]);
+    scaleMove_[j] = 0.1 * w / opt_.rtol;
+    for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) {
+      eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
+      termScale_[absJ_.rowIdx[k]] += absJ_.values[k] * ax;
     }
-    // 1/R once per scale, so that each iteration multiplies (one pass) instead of dividing.
-    zeroScale_ = !(eqScale_.array() > 0).all();
-    inverseScale_ = eqScale_.array().max(std::numeric_limits<double>::min()).inverse().matrix();
   }
+  // 1/R once per scale, so that each iteration multiplies (one pass) instead of dividing.
+  zeroScale_ = !(eqScale_.array() > 0).all();
+  inverseScale_ = eqScale_.array().max(std::numeric_limits<double>::min()).inverse().matrix();
+  // The residual's round-off floor in the scaled measure: a row whose terms are of the size
+  // Σ_j |J_ij||x_j| cannot be evaluated closer to zero than a few ε of that.
+  residualFloor_ =
+      8.0 * std::numeric_limits<double>::epsilon() * (termScale_.array() * inverseScale_.array()).maxCoeff();
+}
+
+// (T-57), γ_J: the samples ‖Δ‖/ρ of the iterations see only the directions their
+// residuals happen to take. A direction that the rows hardly resist (a node's u1 against
+// the free boundary X at a spatially fixed section: moving both leaves the material
+// point in place) has a residual far below R and an increment of the tolerated size, and
+// the samples miss it. Power iteration on A = W⁻¹ J⁻¹ diag(R) finds it: each solve maps
+// a residual pattern of scaled size 1 to an increment whose size in tolerances is a
+// lower bound of ‖A‖∞, and whose pattern, in tolerances, is the next residual pattern
+// (coordinate rows; the constraint rows take part only in the first, random pattern).
+// The vector is kept between matrices (they change slowly): after the first matrix one
+// step continues the iteration.
+void NewtonSolver::estimateAmplification(const Eigen::VectorXd& x, int nq) {
+  gammaMatrix_ = 0.0;
+  if (rows_ != x.size() || nq == 0) return;
+  formScales(x);
+  int steps = 1;
+  if (powerIn_.size() != rows_ || !(powerIn_.head(nq).cwiseAbs().maxCoeff() > 0)) {
+    powerIn_.resize(rows_);  // a fixed pseudo-random ±1 pattern (Knuth's multiplicative hash)
+    for (int i = 0; i < rows_; ++i) powerIn_[i] = (static_cast<unsigned>(i) * 2654435761u) & 0x10000u ? 1.0 : -1.0;
+    steps = 3;
+  }
+  for (int k = 0; k < steps; ++k) {
+    powerOut_ = eqScale_.cwiseProduct(powerIn_);  // scaled residual max |powerIn_| = 1
+    linear_->solve(powerOut_.data());
+    const double a = incrementNorm(opt_, powerOut_, x, nq);
+    if (!(a > 0) || !std::isfinite(a)) {
+      powerIn_.resize(0);
+      return;
+    }
+    gammaMatrix_ = std::max(gammaMatrix_, a);
+    powerIn_.head(nq) = powerOut_.head(nq).array() / (toleratedError(opt_, x.head(nq).array()) * a);
+    powerIn_.tail(rows_ - nq).setZero();
+  }
+}
+
+double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x) {
+  if (rows_ != r.size()) return std::numeric_limits<double>::infinity();
+  formScales(x);
   // Rows with r_i = 0 count 0; a non-zero residual in a row without scale is +∞
   // (vectorized: the scale is floored only to keep 0/0 out of the maximum; a NaN in r
   // propagates to ρ, which the caller treats as no test).
@@ -209,6 +258,40 @@ void NewtonSolver::chargeKeptMatrix(long workBefore, double first, double follow
   if (rentPaid_ >= opt_.matrixCost) refreshNext_ = true;
 }
 
+// The floor from |J||x| misses the terms that do not scale with the coordinates (a beam's
+// axial force EA|r'| at zero displacement, a multiplier's force); where that floor does not
+// explain a stalled residual, the residual's own term magnitudes (System's channel
+// residuals) are asked for, once per stall.
+double NewtonSolver::roundoffFloor(NonlinearProblem& p, const Eigen::VectorXd& x, double rho) {
+  if (inverseScale_.size() != rows_ || rows_ != x.size()) return 0.0;
+  if (rho <= 10.0 * residualFloor_) return residualFloor_;
+  if (!p.residualScale(x, scale_) || scale_.size() != rows_) return residualFloor_;
+  const double terms = (scale_.array() * inverseScale_.array()).maxCoeff();
+  return std::max(residualFloor_, 8.0 * std::numeric_limits<double>::epsilon() * terms);
+}
+
+// The audit: the accepted iterate continued with full Newton (a new matrix per iteration,
+// on its own factorization, so that the kept one is untouched) to the step's solution.
+// Four iterations from within a few tolerances reach round-off.
+void NewtonSolver::auditAccepted(NonlinearProblem& p, const Eigen::VectorXd& x) {
+  if (!auditSolver_) auditSolver_ = makeLinearSolver(LinearSolverKind::Klu);
+  auditX_ = x;
+  for (int k = 0; k < 4; ++k) {
+    p.residual(auditX_, auditR_);
+    const CscMatrix& J = p.jacobian(auditX_);
+    auditSolver_->analyze(J);
+    auditSolver_->factorize(J);
+    auditD_ = -auditR_;
+    auditSolver_->solve(auditD_.data());
+    auditX_ += auditD_;
+  }
+  const double d = norm(Eigen::VectorXd(auditX_ - x), x, p.numCoordinates());
+  ++stats_.audited;
+  if (!(d <= 1.0)) ++stats_.auditBeyond;
+  stats_.auditMax = std::max(stats_.auditMax, d);
+  if (debug) std::fprintf(stderr, "  audit: accepted iterate %.3g tolerances from the solution\n", d);
+}
+
 void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
   const int nq = p.numCoordinates();
   const long work0 = stats_.iterations + stats_.residuals;
@@ -248,7 +331,11 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       eta_ = eta;
       gamma_ = gammaStep;
       chargeKeptMatrix(work0, firstIncrement, following);
+      if (audit_) auditAccepted(p, x);
     };
+    bool residualTestable = false;  // the residual test could judge the last iterate
+    bool incrementPassed = false;   // the increment test passed the current iterate
+    double rhoPrev = 0.0;           // ρ of the iterate before
     for (int it = 1; it <= opt_.maxIterations && !restart; ++it) {
       p.residual(x, r_);
       ++stats_.residuals;
@@ -257,10 +344,25 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // γ ρ, with γ the largest ratio ‖Δ‖/ρ seen; when that is a tenth of the tolerance,
       // x is accepted as it is, without solving for that increment.
       const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
-      if (opt_.residualTest && it > 1 && (rho == 0.0 || (gammaStep > 0 && gammaStep * rho <= opt_.residualSafety))) {
-        accept(it == 2 ? gammaStep * rho : secondIncrement);
+      const double gammaTest = std::max(gammaStep, gammaMatrix_);
+      // The error left is J⁻¹r: γρ bounds the kept matrix's J_k⁻¹r, and J⁻¹ = (I − M)⁻¹J_k⁻¹
+      // with the iteration's contraction M adds the factor 1/(1 − θ) = 1 + η.
+      const double estimate = gammaTest * rho * (1.0 + std::min(eta, 1.0));
+      residualTestable = opt_.residualTest && std::isfinite(rho) && gammaTest > 0;
+      if (opt_.residualTest && it > 1 && (rho == 0.0 || (residualTestable && estimate <= opt_.residualSafety))) {
+        accept(it == 2 ? gammaTest * rho : secondIncrement);
         return;
       }
+      // A residual that the last correction did not halve and that is within ten times its
+      // round-off floor cannot fall further (with an ill-conditioned matrix or a tolerance
+      // near the precision of the coordinates, the floor lies above the residual test's
+      // threshold): the increment test, which passed, judges.
+      if (incrementPassed && !(rho < 0.5 * rhoPrev) && rho <= 10.0 * roundoffFloor(p, x, rho)) {
+        accept(secondIncrement);
+        return;
+      }
+      rhoPrev = rho;
+      incrementPassed = false;
       if (!opt_.modified && it > 1) refresh(p, x);
       if (renewPending) {
         renewPending = false;
@@ -350,7 +452,8 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       }
       // Accept when the estimated remaining error is within tolerance, or when the
       // increment itself is far below it (round-off level).
-      if (eta * n <= 1.0 || n <= 1e-3) {
+      incrementPassed = eta * n <= 1.0;
+      if ((incrementPassed && !residualTestable) || n <= 1e-3) {
         applyResolved(p, x, fail);
         accept(secondIncrement);
         return;

@@ -71,9 +71,11 @@ struct NewtonOptions {
   /// Also accept an iterate whose scaled residual predicts an increment within tolerance
   /// (T-57), without solving for it.
   bool residualTest = true;
-  /// The residual test accepts when γρ ≤ residualSafety: 0.1 keeps the dynamic spaghetti
-  /// as close to a run at tol = 1e-13 as the increment test alone (docs/performance.md).
-  double residualSafety = 0.1;
+  /// The residual test accepts when its estimate of the error left, γρ(1 + η), is at most
+  /// this many tolerances. The estimate is not a strict bound (the kept matrix's J_k⁻¹
+  /// stands in for J⁻¹): audited on the shipped models (docs/performance.md, session 14)
+  /// the true distance reached 0.66 tolerances at 0.3 and 2.8 at 1.
+  double residualSafety = 0.3;
   /// What a new iteration matrix costs, in residual evaluations and back substitutions
   /// (each counted as one): a kept matrix is replaced for the next solve once the steps
   /// it served have spent this much beyond one of each per step (T-67, rent or buy).
@@ -82,6 +84,12 @@ struct NewtonOptions {
   /// nothing. The dynamic spaghetti sets 15, its matrix (0.3 ms) against its residual
   /// (19.5 µs; docs/performance.md, session 12).
   double matrixCost = 0.0;
+  /// Diagnostic (tests, and studies of the convergence test itself): after every accepted
+  /// iterate, iterate on to the step's solution with four full Newton iterations on a
+  /// separate KLU factorization, and record the distance in tolerances (NewtonStats). It
+  /// does not change the iteration; it costs four matrices per step. Also switched on by
+  /// the environment variable SLIDEBEAM_AUDIT_NEWTON=1.
+  bool auditAcceptance = false;
 };
 
 /// The tolerated error of an unknown of value x, w = atol + rtol |x| [m, rad]: the weight of
@@ -103,6 +111,11 @@ double incrementNorm(const NewtonOptions& o, const Eigen::VectorXd& dx, const Ei
 struct NewtonStats {
   long iterations = 0, jacobians = 0, residuals = 0;
   long borderUpdates = 0;  ///< renewals of a kept matrix's border alone (T-65)
+  /// With NewtonOptions::auditAcceptance: accepted iterates audited, how many of them were
+  /// more than one tolerance from the step's solution, and the largest distance, in the
+  /// increment norm (T-35).
+  long audited = 0, auditBeyond = 0;
+  double auditMax = 0;
 };
 
 class NewtonSolver {
@@ -132,7 +145,17 @@ class NewtonSolver {
   /// weights w at x differ by more than 10 % from those R was formed with; +∞ before any
   /// matrix or for a residual in a row of zero scale.
   double scaledResidual(const Eigen::VectorXd& r, const Eigen::VectorXd& x);
+  /// Forms R of (T-57) at x when it is missing or the weights have moved.
+  void formScales(const Eigen::VectorXd& x);
   bool weightsMoved(const Eigen::VectorXd& x) const;
+  /// γ_J of (T-57): the largest increment per unit scaled residual that the factorized
+  /// matrix gives, estimated at x by power iteration.
+  void estimateAmplification(const Eigen::VectorXd& x, int nq);
+  /// ρ below which the residual at x is round-off (T-57); the term magnitudes are asked
+  /// of the problem only when the floor from |J||x| lies below the stalled ρ.
+  double roundoffFloor(NonlinearProblem& p, const Eigen::VectorXd& x, double rho);
+  /// The audit of NewtonOptions::auditAcceptance at the accepted x.
+  void auditAccepted(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Renews the border rows and columns of the kept factorization at x (r_ = r(x)), one
   /// difference quotient of the residual per border unknown (T-65); false when the
   /// solver has no border or the renewed matrix is singular (then it needs a refresh).
@@ -152,17 +175,24 @@ class NewtonSolver {
   double eta_ = 1.0;              // contraction estimate carried between solves
   double freshRate_ = 0.0;        // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
   double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
+  double gammaMatrix_ = 0.0;      // γ_J of the current factorization (T-57)
   double rentPaid_ = 0.0;         // work the kept matrix cost beyond one residual and one solve per step (T-67)
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
   int rows_ = -1;                 // rows of that matrix
   Eigen::VectorXd eqScale_;       // R of (T-57)
   Eigen::VectorXd inverseScale_;  // 1/R (R floored at the smallest normal double)
+  Eigen::VectorXd termScale_;     // Σ_j |J_ij||x_j| over the coordinate columns
+  double residualFloor_ = 0.0;    // ρ that round-off alone leaves in the residual
   bool zeroScale_ = false;        // some R_i = 0
   Eigen::VectorXd scaleAt_;       // the coordinates R was formed at
   Eigen::VectorXd scaleMove_;     // 0.1 w/rtol with the weights w it was formed with: the moves that renew it
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
-  Eigen::VectorXd xp_, rp_;         // a perturbed iterate and its residual (T-65)
+  Eigen::VectorXd xp_, rp_;             // a perturbed iterate and its residual (T-65)
+  Eigen::VectorXd powerIn_, powerOut_;  // the power iteration of γ_J, its vector kept between matrices
+  bool audit_ = false;
+  std::unique_ptr<LinearSolver> auditSolver_;
+  Eigen::VectorXd auditX_, auditR_, auditD_;
   std::vector<double> borderCols_;  // the renewed border columns, column-major
   double normJ_ = 0;                // max sampled ‖J‖∞ over the coordinate block
   double forceScale_ = 0;           // the largest term of the last residual scale evaluated

@@ -3,7 +3,7 @@
      acceleration s'' = -2 a0 t/T (t < T/2), -2 a0 (1 - t/T) (T/2 <= t < T), 0 after, so
      that the beam is retrieved into the guide at 1 m/s after T = 2 s.
      Trapezoidal rule, dt = 5e-4 s, to t = 4 s; VTK every 50 ms. matrixCost: a new
-     iteration matrix costs about 15 residual evaluations here (docs/theory.md (T-67)). -->
+     iteration matrix costs about 12 residual evaluations here (docs/theory.md (T-67)). -->
 <scene name="sliding_spaghetti">
   <parameter name="n_in" value="100"/>
   <parameter name="n_out" value="500"/>
@@ -26,6 +26,6 @@
   <sensor name="retrieval" beam="beam" xi="0" fields="u1"/>
   <sensor name="outside" beam="beam" domain="outside" fields="length"/>
   <static loadSteps="10"/>
-  <dynamic integrator="trapezoidal" dt="dt" tEnd="tEnd" maxHalvings="8" matrixCost="15"/>
+  <dynamic integrator="trapezoidal" dt="dt" tEnd="tEnd" maxHalvings="8" matrixCost="12"/>
   <output vtkEvery="0.05"/>
 </scene>

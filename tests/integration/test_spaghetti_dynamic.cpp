@@ -88,10 +88,10 @@ TEST(SpaghettiDynamic, HalvingTheTimeStepChangesLittle) {
 // (T-67) trade iterations for iterate error; this is what they may not give away.
 TEST(SpaghettiDynamic, TheAcceptedIteratesMatchARunAtATightTolerance) {
   std::string xml = test::slurp(test::sourcePath("models/paper/sliding_spaghetti.xml"));
-  const std::string dynamicEnd = "matrixCost=\"15\"/>";
+  const std::string dynamicEnd = "matrixCost=\"12\"/>";
   const auto at = xml.find(dynamicEnd);
   ASSERT_NE(at, std::string::npos) << "the shipped <dynamic> line changed";
-  xml.replace(at, dynamicEnd.size(), "matrixCost=\"15\" tol=\"1e-13\"/>");
+  xml.replace(at, dynamicEnd.size(), "matrixCost=\"12\" tol=\"1e-13\"/>");
   Scene tight = test::sceneFromText(xml);
   const auto& c = baseRun();
   const auto f = test::runLoaded(tight);

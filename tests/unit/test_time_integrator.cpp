@@ -195,7 +195,7 @@ TEST_F(HalvedSteps, AHalvedStepIsTheTwoHalfStepsFromTheSameStart) {
     IntegratorOptions o;
     o.dt = dt;
     o.maxHalvings = halvings;
-    o.newton.maxIterations = 4;
+    o.newton.maxIterations = 5;
     TimeIntegrator ti(m.system(), o);
     State s = start(ti);
     for (int n = 0; n < steps; ++n) ti.step(s);
