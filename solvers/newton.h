@@ -3,20 +3,23 @@
 // where the linear solver has a border, the free boundaries' rows and columns are renewed
 // first and alone, docs/theory.md (T-65)).
 //
-// Convergence is judged on the increment, in the weighted max-norm
+// Errors are measured in the weighted max-norm
 //   ‖Δ‖ = max_i |Δ_i| / (atol + rtol |x_i|)   over the coordinate unknowns
 // (multipliers follow the coordinates and are not weighted). With a reused matrix the
-// iteration contracts linearly with rate θ_k = ‖Δ_k‖/‖Δ_{k-1}‖, and the remaining error
-// is estimated as θ/(1−θ)‖Δ_k‖ (Hairer & Wanner, Solving ODEs II, §IV.8); the iterate
-// is accepted when that estimate is ≤ 1. The residual is also required to be finite.
+// iteration contracts linearly with rate θ_k = ‖Δ_k‖/‖Δ_{k-1}‖, and the increment test
+// estimates the remaining error as θ/(1−θ)‖Δ_k‖ (Hairer & Wanner, Solving ODEs II,
+// §IV.8). The residual is also required to be finite.
 //
-// Residual and increment together (docs/theory.md (T-57)): each equation i is scaled by
-// R_i = Σ_j |J_ij| w_j, the residual that coordinate errors of the tolerated size w_j =
-// atol + rtol|x_j| cause in it (a force [N], moment [N m] or constraint row [m], the same
-// rule for every component), and ρ = max_i |r_i|/R_i. Every solve gives a sample of the
-// amplification γ = ‖Δ‖/ρ; an iterate with γρ ≤ 0.1 (γ the largest sample of this solve,
-// or half that of the last) would get an increment of a tenth of the tolerance and is
-// accepted without solving for it. On a linear problem with a current matrix that is one solve
+// Residual and increment together (docs/theory.md (T-57), (T-57a)): each equation i is
+// scaled by R_i = Σ_j |J_ij| w_j, the residual that coordinate errors of the tolerated size
+// w_j = atol + rtol|x_j| cause in it (a force [N], moment [N m] or constraint row [m], the
+// same rule for every component), and ρ = max_i |r_i|/R_i. The error left in an iterate is
+// estimated as γρ(1 + η), γ the larger of the samples ‖Δ‖/ρ of the solves made and of γ_J,
+// power iteration on W⁻¹J⁻¹diag(R) with each new matrix (the directions the rows hardly
+// resist, which the samples miss). An iterate is accepted when that is ≤ residualSafety
+// tolerances. The increment test alone accepts only where the residual cannot judge (no
+// scale, a residual at its round-off floor) or the increment is below 10⁻³ of a
+// tolerance. On a linear problem with a current matrix that is one solve and two residuals
 // per step. NewtonStats::iterations counts solves (corrections), residuals evaluations.
 //
 // An accepted correction that the coordinates cannot represent (x + Δ rounds back to

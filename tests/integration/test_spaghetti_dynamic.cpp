@@ -102,7 +102,8 @@ TEST(SpaghettiDynamic, TheAcceptedIteratesMatchARunAtATightTolerance) {
     history = std::max({history, std::abs(u1[i] - g1[i]), std::abs(u2[i] - g2[i])});
   const double atEnd = std::max(std::abs(u1.back() - g1.back()), std::abs(u2.back() - g2.back()));
   std::printf("[table] spaghetti tip vs tol = 1e-13: %.3e m at t = 4 s, %.3e m over the run\n", atEnd, history);
-  // Measured 5.7e-8 m at 4 s and 7.6e-7 m over the run (session 13; session 12: 6.4e-8 and
+  // Measured 8.6e-8 m at 4 s and 3.4e-7 m over the run (session 14, the convergence test of
+  // (T-57a)); 5.7e-8 m and 7.6e-7 m in session 13 (session 12: 6.4e-8 and
   // 8.4e-7 m; 1.7e-7 m over the run without
   // (T-67); two runs at tol = 1e-13 by different binaries differ by 1.7e-7 m over the run:
   // the errors of single steps are amplified ~10⁴ on their way, docs/performance.md).
