@@ -77,9 +77,9 @@ TEST(SpaghettiDynamic, HalvingTheTimeStepChangesLittle) {
   for (std::size_t i = 0; i < c.size(); ++i)
     d = std::max({d, std::abs(u1[i] - g1[2 * i]), std::abs(u2[i] - g2[2 * i])});
   std::printf("[table] spaghetti max tip difference dt=5e-4 vs 2.5e-4: %.3e m\n", d);
-  // Measured 2.5e-6 m (session 13; 3.1e-6 m in session 12, 2.2e-6 m without the rule (T-67), 3.2e-6 before issue 15):
-  // the trapezoidal rule is second order, so this difference is 3/4 of the time-discretization error at dt = 5e-4, plus
-  // the iterates' own error of up to 8e-7 m (docs/validation.md).
+  // Measured 2.2e-6 m (session 14; 2.5e-6 m in session 13, 3.1e-6 m in session 12, 2.2e-6 m without the rule
+  // (T-67), 3.2e-6 before issue 15): the trapezoidal rule is second order, so this difference is 3/4 of the
+  // time-discretization error at dt = 5e-4, plus the iterates' own error of up to 8e-7 m (docs/validation.md).
   EXPECT_LT(d, 1e-5);
 }
 
