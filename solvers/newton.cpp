@@ -97,22 +97,14 @@ void NewtonSolver::formScales(const Eigen::VectorXd& x) {
   eqScale_.setZero(rows_);
   scaleAt_ = x.head(absJ_.n);
   scaleMove_.resize(absJ_.n);
-  termScale_.setZero(rows_);
   for (int j = 0; j < absJ_.n; ++j) {
-    const double w = toleratedError(opt_, x[j]), ax = std::abs(x[j]);
+    const double w = toleratedError(opt_, x[j]);
     scaleMove_[j] = 0.1 * w / opt_.rtol;
-    for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) {
-      eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
-      termScale_[absJ_.rowIdx[k]] += absJ_.values[k] * ax;
-    }
+    for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k) eqScale_[absJ_.rowIdx[k]] += absJ_.values[k] * w;
   }
   // 1/R once per scale, so that each iteration multiplies (one pass) instead of dividing.
   zeroScale_ = !(eqScale_.array() > 0).all();
   inverseScale_ = eqScale_.array().max(std::numeric_limits<double>::min()).inverse().matrix();
-  // The residual's round-off floor in the scaled measure: a row whose terms are of the size
-  // Σ_j |J_ij||x_j| cannot be evaluated closer to zero than a few ε of that.
-  residualFloor_ =
-      8.0 * std::numeric_limits<double>::epsilon() * (termScale_.array() * inverseScale_.array()).maxCoeff();
 }
 
 // (T-57), γ_J: the samples ‖Δ‖/ρ of the iterations see only the directions their
@@ -258,16 +250,23 @@ void NewtonSolver::chargeKeptMatrix(long workBefore, double first, double follow
   if (rentPaid_ >= opt_.matrixCost) refreshNext_ = true;
 }
 
-// The floor from |J||x| misses the terms that do not scale with the coordinates (a beam's
-// axial force EA|r'| at zero displacement, a multiplier's force); where that floor does not
-// explain a stalled residual, the residual's own term magnitudes (System's channel
-// residuals) are asked for, once per stall.
+// The residual's round-off floor in the scaled measure: a row whose terms are of the size
+// S_i cannot be evaluated closer to zero than a few ε of that. First S_i = Σ_j |J_ij||x_j|;
+// it misses the terms that do not scale with the coordinates (a beam's axial force EA|r'|
+// at zero displacement, a multiplier's force), so where it does not explain a stalled
+// residual, the residual's own term magnitudes (System's channel residuals) are asked for.
+// Formed only at a stall (rare).
 double NewtonSolver::roundoffFloor(NonlinearProblem& p, const Eigen::VectorXd& x, double rho) {
   if (inverseScale_.size() != rows_ || rows_ != x.size()) return 0.0;
-  if (rho <= 10.0 * residualFloor_) return residualFloor_;
-  if (!p.residualScale(x, scale_) || scale_.size() != rows_) return residualFloor_;
-  const double terms = (scale_.array() * inverseScale_.array()).maxCoeff();
-  return std::max(residualFloor_, 8.0 * std::numeric_limits<double>::epsilon() * terms);
+  constexpr double eps8 = 8.0 * std::numeric_limits<double>::epsilon();
+  termScale_.setZero(rows_);
+  for (int j = 0; j < absJ_.n; ++j)
+    for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k)
+      termScale_[absJ_.rowIdx[k]] += absJ_.values[k] * std::abs(x[j]);
+  const double floor = eps8 * (termScale_.array() * inverseScale_.array()).maxCoeff();
+  if (rho <= 10.0 * floor) return floor;
+  if (!p.residualScale(x, scale_) || scale_.size() != rows_) return floor;
+  return std::max(floor, eps8 * (scale_.array() * inverseScale_.array()).maxCoeff());
 }
 
 // The audit: the accepted iterate continued with full Newton (a new matrix per iteration,

@@ -184,8 +184,7 @@ class NewtonSolver {
   int rows_ = -1;                 // rows of that matrix
   Eigen::VectorXd eqScale_;       // R of (T-57)
   Eigen::VectorXd inverseScale_;  // 1/R (R floored at the smallest normal double)
-  Eigen::VectorXd termScale_;     // Σ_j |J_ij||x_j| over the coordinate columns
-  double residualFloor_ = 0.0;    // ρ that round-off alone leaves in the residual
+  Eigen::VectorXd termScale_;     // Σ_j |J_ij||x_j| over the coordinate columns (formed at a stall)
   bool zeroScale_ = false;        // some R_i = 0
   Eigen::VectorXd scaleAt_;       // the coordinates R was formed at
   Eigen::VectorXd scaleMove_;     // 0.1 w/rtol with the weights w it was formed with: the moves that renew it
