@@ -105,6 +105,7 @@ void NewtonSolver::formScales(const Eigen::VectorXd& x) {
   // 1/R once per scale, so that each iteration multiplies (one pass) instead of dividing.
   zeroScale_ = !(eqScale_.array() > 0).all();
   inverseScale_ = eqScale_.array().max(std::numeric_limits<double>::min()).inverse().matrix();
+  residualFloor_ = -1.0;  // formed when first asked for
 }
 
 // (T-57), γ_J: the samples ‖Δ‖/ρ of the iterations see only the directions their
@@ -251,22 +252,29 @@ void NewtonSolver::chargeKeptMatrix(long workBefore, double first, double follow
 }
 
 // The residual's round-off floor in the scaled measure: a row whose terms are of the size
-// S_i cannot be evaluated closer to zero than a few ε of that. First S_i = Σ_j |J_ij||x_j|;
-// it misses the terms that do not scale with the coordinates (a beam's axial force EA|r'|
-// at zero displacement, a multiplier's force), so where it does not explain a stalled
-// residual, the residual's own term magnitudes (System's channel residuals) are asked for.
-// Formed only at a stall (rare).
-double NewtonSolver::roundoffFloor(NonlinearProblem& p, const Eigen::VectorXd& x, double rho) {
+// S_i cannot be evaluated closer to zero than a few ε of that, and the rounding of x + Δ
+// leaves a residual of the same size. S_i = Σ_j |J_ij||x_j|, once per scale.
+double NewtonSolver::roundoffFloor(const Eigen::VectorXd& x) {
   if (inverseScale_.size() != rows_ || rows_ != x.size()) return 0.0;
-  constexpr double eps8 = 8.0 * std::numeric_limits<double>::epsilon();
+  if (residualFloor_ >= 0.0) return residualFloor_;
   termScale_.setZero(rows_);
   for (int j = 0; j < absJ_.n; ++j)
     for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k)
       termScale_[absJ_.rowIdx[k]] += absJ_.values[k] * std::abs(x[j]);
-  const double floor = eps8 * (termScale_.array() * inverseScale_.array()).maxCoeff();
-  if (rho <= 10.0 * floor) return floor;
-  if (!p.residualScale(x, scale_) || scale_.size() != rows_) return floor;
-  return std::max(floor, eps8 * (scale_.array() * inverseScale_.array()).maxCoeff());
+  residualFloor_ =
+      8.0 * std::numeric_limits<double>::epsilon() * (termScale_.array() * inverseScale_.array()).maxCoeff();
+  return residualFloor_;
+}
+
+// |J||x| misses the terms that do not scale with the coordinates (a beam's axial force
+// EA|r'| at zero displacement, a multiplier's force): where it does not explain a residual
+// that stalled, the residual's own term magnitudes (System's channel residuals) are asked
+// for. Only at a stall (rare).
+double NewtonSolver::stalledFloor(NonlinearProblem& p, const Eigen::VectorXd& x) {
+  const double floor = roundoffFloor(x);
+  if (inverseScale_.size() != rows_ || !p.residualScale(x, scale_) || scale_.size() != rows_) return floor;
+  return std::max(floor,
+                  8.0 * std::numeric_limits<double>::epsilon() * (scale_.array() * inverseScale_.array()).maxCoeff());
 }
 
 // The audit: the accepted iterate continued with full Newton (a new matrix per iteration,
@@ -352,11 +360,13 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
         accept(it == 2 ? gammaTest * rho : secondIncrement);
         return;
       }
-      // A residual that the last correction did not halve and that is within ten times its
-      // round-off floor cannot fall further (with an ill-conditioned matrix or a tolerance
-      // near the precision of the coordinates, the floor lies above the residual test's
-      // threshold): the increment test, which passed, judges.
-      if (incrementPassed && !(rho < 0.5 * rhoPrev) && rho <= 10.0 * roundoffFloor(p, x, rho)) {
+      // A residual within ten times its round-off floor (or one that the last correction did
+      // not halve, within ten times the floor of its own terms) cannot certify the iterate:
+      // with an ill-conditioned matrix (γ_J ≈ 7e5 on the spaghetti at 102 000 elements), a
+      // fine mesh or a tolerance near the precision of the coordinates, γ times the floor
+      // lies above the residual test's threshold. The increment test, which passed, judges.
+      if (incrementPassed &&
+          (rho <= 10.0 * roundoffFloor(x) || (!(rho < 0.5 * rhoPrev) && rho <= 10.0 * stalledFloor(p, x)))) {
         accept(secondIncrement);
         return;
       }

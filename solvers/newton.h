@@ -154,9 +154,10 @@ class NewtonSolver {
   /// γ_J of (T-57): the largest increment per unit scaled residual that the factorized
   /// matrix gives, estimated at x by power iteration.
   void estimateAmplification(const Eigen::VectorXd& x, int nq);
-  /// ρ below which the residual at x is round-off (T-57); the term magnitudes are asked
-  /// of the problem only when the floor from |J||x| lies below the stalled ρ.
-  double roundoffFloor(NonlinearProblem& p, const Eigen::VectorXd& x, double rho);
+  /// ρ below which the residual at x is round-off (T-57), from |J||x| (formed once per scale).
+  double roundoffFloor(const Eigen::VectorXd& x);
+  /// The same with the residual's own term magnitudes, for a residual that stalled above it.
+  double stalledFloor(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// The audit of NewtonOptions::auditAcceptance at the accepted x.
   void auditAccepted(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Renews the border rows and columns of the kept factorization at x (r_ = r(x)), one
@@ -184,7 +185,8 @@ class NewtonSolver {
   int rows_ = -1;                 // rows of that matrix
   Eigen::VectorXd eqScale_;       // R of (T-57)
   Eigen::VectorXd inverseScale_;  // 1/R (R floored at the smallest normal double)
-  Eigen::VectorXd termScale_;     // Σ_j |J_ij||x_j| over the coordinate columns (formed at a stall)
+  Eigen::VectorXd termScale_;     // Σ_j |J_ij||x_j| over the coordinate columns
+  double residualFloor_ = -1.0;   // roundoffFloor of the current scale (< 0: not formed yet)
   bool zeroScale_ = false;        // some R_i = 0
   Eigen::VectorXd scaleAt_;       // the coordinates R was formed at
   Eigen::VectorXd scaleMove_;     // 0.1 w/rtol with the weights w it was formed with: the moves that renew it

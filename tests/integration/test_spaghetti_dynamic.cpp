@@ -77,7 +77,7 @@ TEST(SpaghettiDynamic, HalvingTheTimeStepChangesLittle) {
   for (std::size_t i = 0; i < c.size(); ++i)
     d = std::max({d, std::abs(u1[i] - g1[2 * i]), std::abs(u2[i] - g2[2 * i])});
   std::printf("[table] spaghetti max tip difference dt=5e-4 vs 2.5e-4: %.3e m\n", d);
-  // Measured 2.2e-6 m (session 14; 2.5e-6 m in session 13, 3.1e-6 m in session 12, 2.2e-6 m without the rule
+  // Measured 3.0e-6 m (session 14; 2.5e-6 m in session 13, 3.1e-6 m in session 12, 2.2e-6 m without the rule
   // (T-67), 3.2e-6 before issue 15): the trapezoidal rule is second order, so this difference is 3/4 of the
   // time-discretization error at dt = 5e-4, plus the iterates' own error of up to 8e-7 m (docs/validation.md).
   EXPECT_LT(d, 1e-5);
@@ -102,7 +102,7 @@ TEST(SpaghettiDynamic, TheAcceptedIteratesMatchARunAtATightTolerance) {
     history = std::max({history, std::abs(u1[i] - g1[i]), std::abs(u2[i] - g2[i])});
   const double atEnd = std::max(std::abs(u1.back() - g1.back()), std::abs(u2.back() - g2.back()));
   std::printf("[table] spaghetti tip vs tol = 1e-13: %.3e m at t = 4 s, %.3e m over the run\n", atEnd, history);
-  // Measured 8.6e-8 m at 4 s and 3.4e-7 m over the run (session 14, the convergence test of
+  // Measured 1.4e-7 m at 4 s and 3.8e-7 m over the run (session 14, the convergence test of
   // (T-57a)); 5.7e-8 m and 7.6e-7 m in session 13 (session 12: 6.4e-8 and
   // 8.4e-7 m; 1.7e-7 m over the run without
   // (T-67); two runs at tol = 1e-13 by different binaries differ by 1.7e-7 m over the run:
