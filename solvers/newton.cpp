@@ -254,6 +254,10 @@ void NewtonSolver::chargeKeptMatrix(long workBefore, double first, double follow
 // The residual's round-off floor in the scaled measure: a row whose terms are of the size
 // S_i cannot be evaluated closer to zero than a few ε of that, and the rounding of x + Δ
 // leaves a residual of the same size. S_i = Σ_j |J_ij||x_j|, once per scale.
+double NewtonSolver::floorOf(const Eigen::VectorXd& terms) const {
+  return 8.0 * std::numeric_limits<double>::epsilon() * (terms.array() * inverseScale_.array()).maxCoeff();
+}
+
 double NewtonSolver::roundoffFloor(const Eigen::VectorXd& x) {
   if (inverseScale_.size() != rows_ || rows_ != x.size()) return 0.0;
   if (residualFloor_ >= 0.0) return residualFloor_;
@@ -261,8 +265,7 @@ double NewtonSolver::roundoffFloor(const Eigen::VectorXd& x) {
   for (int j = 0; j < absJ_.n; ++j)
     for (int k = absJ_.colPtr[j]; k < absJ_.colPtr[j + 1]; ++k)
       termScale_[absJ_.rowIdx[k]] += absJ_.values[k] * std::abs(x[j]);
-  residualFloor_ =
-      8.0 * std::numeric_limits<double>::epsilon() * (termScale_.array() * inverseScale_.array()).maxCoeff();
+  residualFloor_ = floorOf(termScale_);
   return residualFloor_;
 }
 
@@ -273,8 +276,7 @@ double NewtonSolver::roundoffFloor(const Eigen::VectorXd& x) {
 double NewtonSolver::stalledFloor(NonlinearProblem& p, const Eigen::VectorXd& x) {
   const double floor = roundoffFloor(x);
   if (inverseScale_.size() != rows_ || !p.residualScale(x, scale_) || scale_.size() != rows_) return floor;
-  return std::max(floor,
-                  8.0 * std::numeric_limits<double>::epsilon() * (scale_.array() * inverseScale_.array()).maxCoeff());
+  return std::max(floor, floorOf(scale_));
 }
 
 // The audit: the accepted iterate continued with full Newton (a new matrix per iteration,
@@ -347,9 +349,9 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       p.residual(x, r_);
       ++stats_.residuals;
       fail.iterations = it;
-      // Residual test (T-57): the increment this residual would cause is estimated as
-      // γ ρ, with γ the largest ratio ‖Δ‖/ρ seen; when that is a tenth of the tolerance,
-      // x is accepted as it is, without solving for that increment.
+      // Residual test (T-57a): x is accepted as it is, without solving for its increment,
+      // when the error it still carries, estimated from its scaled residual, is within
+      // residualSafety tolerances.
       const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
       const double gammaTest = std::max(gammaStep, gammaMatrix_);
       // The error left is J⁻¹r: γρ bounds the kept matrix's J_k⁻¹r, and J⁻¹ = (I − M)⁻¹J_k⁻¹

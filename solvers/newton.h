@@ -71,8 +71,9 @@ struct NewtonOptions {
   /// Accept after the first iteration when (previous θ)·‖Δ₁‖ ≤ 1, as in RADAU5; apt for
   /// time steps, not for load steps (whose first increments vary a lot).
   bool trustPreviousRate = true;
-  /// Also accept an iterate whose scaled residual predicts an increment within tolerance
-  /// (T-57), without solving for it.
+  /// Accept on the residual (T-57a): an iterate whose estimated error is within
+  /// residualSafety tolerances, without solving for its increment; the increment test then
+  /// accepts alone only where the residual cannot judge. false: the increment test alone.
   bool residualTest = true;
   /// The residual test accepts when its estimate of the error left, γρ(1 + η), is at most
   /// this many tolerances. The estimate is not a strict bound (the kept matrix's J_k⁻¹
@@ -84,8 +85,8 @@ struct NewtonOptions {
   /// it served have spent this much beyond one of each per step (T-67, rent or buy).
   /// 0, the default, turns the rule off (only the rates of (T-66) decide): the ratio
   /// depends on the model, and where the kept matrix is exact the rule buys matrices for
-  /// nothing. The dynamic spaghetti sets 15, its matrix (0.3 ms) against its residual
-  /// (19.5 µs; docs/performance.md, session 12).
+  /// nothing. The dynamic spaghetti sets 12, its matrix (0.3 ms) against its residual
+  /// (19.5 µs; set again for the test of (T-57a), docs/performance.md, sessions 12 and 14).
   double matrixCost = 0.0;
   /// Diagnostic (tests, and studies of the convergence test itself): after every accepted
   /// iterate, iterate on to the step's solution with four full Newton iterations on a
@@ -154,7 +155,10 @@ class NewtonSolver {
   /// γ_J of (T-57): the largest increment per unit scaled residual that the factorized
   /// matrix gives, estimated at x by power iteration.
   void estimateAmplification(const Eigen::VectorXd& x, int nq);
-  /// ρ below which the residual at x is round-off (T-57), from |J||x| (formed once per scale).
+  /// 8ε max_i terms_i/R_i: the scaled residual that rounding leaves in rows whose terms
+  /// have the magnitudes `terms`.
+  double floorOf(const Eigen::VectorXd& terms) const;
+  /// ρ below which the residual at x is round-off (T-57a), from |J||x| (formed once per scale).
   double roundoffFloor(const Eigen::VectorXd& x);
   /// The same with the residual's own term magnitudes, for a residual that stalled above it.
   double stalledFloor(NonlinearProblem& p, const Eigen::VectorXd& x);
