@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "apps/study/reduction.h"
 #include "tests/support/model_run.h"
@@ -108,15 +110,22 @@ TEST(Study, BadReductionsAreRejectedBeforeAnyRun) {
 TEST(Study, InterruptedStudyIsValidAndResumeRunsOnlyWhatIsMissing) {
   const std::string dir = test::tempDir("sb-study-resume");
   const std::string scene = test::sourcePath("models/paper/sliding_spaghetti.xml");
-  const std::string args = " study " + scene +
-                           " --vary tEnd=0.2:2.4:0.2 --set n_in=20 --set n_out=100 --reduce 'tip=last(tip.u2)'"
-                           " -j 1 --quiet --out " +
-                           dir;
+  // One argument list for the run that is interrupted and for the command that resumes it.
+  const std::vector<std::string> args = {kExe,      "study",   scene,       "--vary",   "tEnd=0.2:2.4:0.2", "--set",
+                                         "n_in=20", "--set",   "n_out=100", "--reduce", "tip=last(tip.u2)", "-j",
+                                         "1",       "--quiet", "--out",     dir};
+  std::string command;
+  std::vector<char*> argv;  // built before fork: the child only calls execv
+  for (const std::string& a : args) {
+    command += "'" + a + "' ";
+    argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(nullptr);
+  // A child process of its own, so that the test can interrupt it (SIGINT) mid-study.
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(kExe.c_str(), kExe.c_str(), "study", scene.c_str(), "--vary", "tEnd=0.2:2.4:0.2", "--set", "n_in=20", "--set",
-          "n_out=100", "--reduce", "tip=last(tip.u2)", "-j", "1", "--quiet", "--out", dir.c_str(), nullptr);
+    execv(kExe.c_str(), argv.data());
     _exit(127);
   }
   // Interrupt once the first runs are recorded.
@@ -130,7 +139,7 @@ TEST(Study, InterruptedStudyIsValidAndResumeRunsOnlyWhatIsMissing) {
   ASSERT_GE(part.size(), 2u);
   ASSERT_LT(part.size(), 12u);
   const auto firstWall = part.col("wall_seconds");
-  ASSERT_EQ(sh(kExe + args + " --resume"), 0);
+  ASSERT_EQ(sh(command + "--resume"), 0);
   const test::Csv all = test::readCsv(dir + "/study.csv");
   ASSERT_EQ(all.size(), 12u);
   for (double e : all.col("exit_code")) EXPECT_EQ(e, 0);
