@@ -6,6 +6,46 @@
 
 namespace slidebeam {
 
+namespace {
+
+// Lists of integers, one per owner, in two flat arrays (compressed rows): a pattern of
+// millions of unknowns makes no allocation per unknown.
+struct FlatLists {
+  std::vector<int> start, items;  // list i is items[start[i] … start[i + 1])
+  int size(int i) const { return start[i + 1] - start[i]; }
+  const int* begin(int i) const { return items.data() + start[i]; }
+  const int* end(int i) const { return items.data() + start[i + 1]; }
+  /// From (owner, item) pairs given twice by `pairs(emit)`: once to count, once to fill.
+  /// The items of a list keep the order in which they were emitted.
+  template <class Pairs>
+  static FlatLists build(int owners, const Pairs& pairs) {
+    FlatLists f;
+    f.start.assign(owners + 1, 0);
+    pairs([&](int owner, int) { ++f.start[owner + 1]; });
+    std::partial_sum(f.start.begin(), f.start.end(), f.start.begin());
+    f.items.resize(f.start[owners]);
+    std::vector<int> next(f.start.begin(), f.start.end() - 1);
+    pairs([&](int owner, int item) { f.items[next[owner]++] = item; });
+    return f;
+  }
+  /// Every list sorted, without repeats.
+  void sortUnique() {
+    int out = 0;
+    for (std::size_t i = 0; i + 1 < start.size(); ++i) {
+      int* b = items.data() + start[i];
+      int* e = items.data() + start[i + 1];
+      std::sort(b, e);
+      e = std::unique(b, e);
+      start[i] = out;
+      for (int* k = b; k != e; ++k) items[out++] = *k;
+    }
+    start.back() = out;
+    items.resize(out);
+  }
+};
+
+}  // namespace
+
 // The ordering of a pattern: border B (dense rows/columns), and the interior I level by
 // level of a breadth-first search from a pseudo-peripheral unknown, per connected
 // component. A level of a breadth-first search touches only its two neighbours, so A_II
@@ -18,24 +58,21 @@ struct BorderedBandSolver::Ordering {
     const int n = A.n;
     st.n = n;
     // Symmetrized adjacency without the diagonal; which unknowns have a diagonal entry.
-    std::vector<std::vector<int>> adj(n);
     std::vector<char> hasDiagonal(n, 0);
     for (int j = 0; j < n; ++j)
-      for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k) {
-        const int i = A.rowIdx[k];
-        if (i == j) {
-          hasDiagonal[j] = A.values.empty() || A.values[k] != 0.0;
-          continue;
-        }
-        adj[i].push_back(j);
-        adj[j].push_back(i);
-      }
+      for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k)
+        if (A.rowIdx[k] == j) hasDiagonal[j] = A.values.empty() || A.values[k] != 0.0;
+    FlatLists adj = FlatLists::build(n, [&](auto emit) {
+      for (int j = 0; j < n; ++j)
+        for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k)
+          if (const int i = A.rowIdx[k]; i != j) {
+            emit(i, j);
+            emit(j, i);
+          }
+    });
+    adj.sortUnique();
     std::vector<int> degree(n);
-    for (int i = 0; i < n; ++i) {
-      std::sort(adj[i].begin(), adj[i].end());
-      adj[i].erase(std::unique(adj[i].begin(), adj[i].end()), adj[i].end());
-      degree[i] = static_cast<int>(adj[i].size());
-    }
+    for (int i = 0; i < n; ++i) degree[i] = adj.size(i);
     // Border: rows/columns coupled to far more unknowns than a node of a beam is (a free
     // boundary couples to every node of its domains).
     std::vector<int> sorted = degree;
@@ -57,36 +94,38 @@ struct BorderedBandSolver::Ordering {
     for (int i = 0; i < n; ++i) {
       carrier[i] = i;
       if (isBorder[i] || hasDiagonal[i]) continue;
-      for (int j : adj[i])
-        if (!isBorder[j] && hasDiagonal[j]) {
-          carrier[i] = j;
+      for (const int* j = adj.begin(i); j != adj.end(i); ++j)
+        if (!isBorder[*j] && hasDiagonal[*j]) {
+          carrier[i] = *j;
           break;
         }
     }
-    std::vector<std::vector<int>> carried(n), links(n);  // the carriers' graph
-    for (int i = 0; i < n; ++i) {
-      if (isBorder[i]) continue;
-      carried[carrier[i]].push_back(i);
-      for (int j : adj[i])
-        if (!isBorder[j] && carrier[j] != carrier[i]) links[carrier[i]].push_back(carrier[j]);
-    }
-    for (auto& l : links) {
-      std::sort(l.begin(), l.end());
-      l.erase(std::unique(l.begin(), l.end()), l.end());
-    }
+    // The carriers' graph: what each carries, in increasing order, and its neighbours.
+    const FlatLists carried = FlatLists::build(n, [&](auto emit) {
+      for (int i = 0; i < n; ++i)
+        if (!isBorder[i]) emit(carrier[i], i);
+    });
+    FlatLists links = FlatLists::build(n, [&](auto emit) {
+      for (int i = 0; i < n; ++i) {
+        if (isBorder[i]) continue;
+        for (const int* j = adj.begin(i); j != adj.end(i); ++j)
+          if (!isBorder[*j] && carrier[*j] != carrier[i]) emit(carrier[i], carrier[*j]);
+      }
+    });
+    links.sortUnique();
     std::vector<char> seen(n, 0);
-    std::vector<int> level(n, -1), reached, starts;
+    std::vector<int> level(n, -1), reached, bucket;
     // Breadth-first search over the carriers from `start`: visit order and levels.
     auto bfs = [&](int start, int firstLevel) {
       reached.assign(1, start);
       seen[start] = 1;
       level[start] = firstLevel;
       for (std::size_t h = 0; h < reached.size(); ++h)
-        for (int j : links[reached[h]])
-          if (!seen[j]) {
-            seen[j] = 1;
-            level[j] = level[reached[h]] + 1;
-            reached.push_back(j);
+        for (const int* j = links.begin(reached[h]); j != links.end(reached[h]); ++j)
+          if (!seen[*j]) {
+            seen[*j] = 1;
+            level[*j] = level[reached[h]] + 1;
+            reached.push_back(*j);
           }
     };
     int levels = 0;
@@ -96,14 +135,18 @@ struct BorderedBandSolver::Ordering {
       for (int v : reached) seen[v] = 0;
       bfs(reached.back(), levels);
       const int last = level[reached.back()];
+      // The component's unknowns level by level, each level in the order reached (a
+      // counting sort by level).
       levelSizes.resize(last + 1, 0);
-      std::vector<std::vector<int>> byLevel(last + 1 - levels);
+      for (int v : reached) levelSizes[level[v]] += carried.size(v);
+      bucket.assign(last + 2 - levels, 0);
+      for (int k = levels; k <= last; ++k) bucket[k - levels + 1] = bucket[k - levels] + levelSizes[k];
+      const std::size_t first = interior.size();
+      interior.resize(first + bucket.back());
       for (int v : reached)
-        byLevel[level[v] - levels].insert(byLevel[level[v] - levels].end(), carried[v].begin(), carried[v].end());
-      for (auto& members : byLevel) {
-        levelSizes[levels++] = static_cast<int>(members.size());
-        interior.insert(interior.end(), members.begin(), members.end());
-      }
+        for (const int* i = carried.begin(v); i != carried.end(v); ++i)
+          interior[first + bucket[level[v] - levels]++] = *i;
+      levels = last + 1;
     }
     for (int p = 0; p < static_cast<int>(interior.size()); ++p) posOf[interior[p]] = p;
     st.border = static_cast<int>(border.size());
@@ -130,8 +173,18 @@ bool BorderedBandSolver::pays(const Structure& s) {
   return s.n >= 64 && s.border <= 24 && s.maxLevel <= 24 && s.n - s.border > 0;
 }
 
-void BorderedBandSolver::analyze(const CscMatrix& A) {
+void BorderedBandSolver::analyze(const CscMatrix& A) { analyze(A, Ordering(A)); }
+
+std::unique_ptr<BorderedBandSolver> BorderedBandSolver::analyzedIf(
+    const CscMatrix& A, const std::function<bool(const Structure&)>& accept) {
   Ordering o(A);
+  if (!accept(o.st)) return nullptr;
+  auto solver = std::make_unique<BorderedBandSolver>();
+  solver->analyze(A, std::move(o));
+  return solver;
+}
+
+void BorderedBandSolver::analyze(const CscMatrix& A, Ordering&& o) {
   st_ = o.st;
   interior_ = std::move(o.interior);
   border_ = std::move(o.border);
@@ -280,42 +333,60 @@ int BorderedBandSolver::determinantSign() const {
 
 namespace {
 
-// LinearSolverKind::Auto: KLU for the first factorization of a pattern; then the
-// bordered blocks if the pattern has that shape (BorderedBandSolver::pays) and one of
-// their solves costs at most 1.5 times the entries of KLU's factors. Measured (bench
-// BM_LinearSolve): the blocks take 0.52–0.57 ns per multiply-add, KLU 1.37–1.45 ns per
-// factor entry, so the blocks win up to a ratio of about 2.5. Deterministic: the choice
-// depends on the pattern and KLU's first factors only.
+// LinearSolverKind::Auto: the bordered blocks if the pattern has that shape
+// (BorderedBandSolver::pays) and one of their solves costs at most 1.5 times the entries
+// of KLU's factors, else KLU. Measured (bench BM_LinearSolve): the blocks take 0.52–0.57 ns
+// per multiply-add, KLU 1.37–1.45 ns per factor entry, so the blocks win up to a ratio of
+// about 2.5. KLU's factors hold at least the entries of A (its L and U contain the
+// pattern of each diagonal block of its block triangular form, and a solve also touches
+// the entries between the blocks), so blocks within 1.5 nnz(A) are chosen without
+// asking KLU: a chain of millions of unknowns then never waits for KLU's ordering (AMD
+// over 3·10⁷ unknowns takes minutes, and no step comes to honour an interrupt). Only
+// otherwise does KLU order and factor the first matrix to decide. Deterministic: the
+// choice depends on the pattern and KLU's first factors only.
 class AutoLinearSolver final : public LinearSolver {
  public:
-  void analyze(const CscMatrix& A) override {
-    chosen_ = makeLinearSolver(LinearSolverKind::Klu);
-    chosen_->analyze(A);
-    decided_ = false;
-  }
+  void analyze(const CscMatrix&) override { chosen_.reset(); }
   void factorize(const CscMatrix& A) override {
-    require(chosen_ != nullptr, "AutoLinearSolver::factorize before analyze");
     ++count_;
+    if (!chosen_ && choose(A)) return;  // the first matrix of a pattern
     chosen_->factorize(A);
-    if (decided_) return;
-    decided_ = true;
-    const BorderedBandSolver::Structure s = BorderedBandSolver::structureOf(A);
-    const FactorSize f = chosen_->factorSize();
-    if (!BorderedBandSolver::pays(s) || s.solveCost() > 1.5 * (f.nnzL + f.nnzU)) return;
-    auto band = std::make_unique<BorderedBandSolver>();
-    band->analyze(A);
-    band->factorize(A);
-    chosen_ = std::move(band);
   }
-  void solve(double* b) override { chosen_->solve(b); }
+  void solve(double* b) override { factored().solve(b); }
   FactorSize factorSize() const override { return chosen_ ? chosen_->factorSize() : FactorSize{}; }
-  int determinantSign() const override { return chosen_->determinantSign(); }
+  int determinantSign() const override { return factored().determinantSign(); }
   const std::vector<int>& borderUnknowns() const override { return chosen_ ? chosen_->borderUnknowns() : noBorder(); }
-  bool replaceBorder(const double* columns, int nq) override { return chosen_->replaceBorder(columns, nq); }
+  bool replaceBorder(const double* columns, int nq) override { return factored().replaceBorder(columns, nq); }
 
  private:
+  LinearSolver& factored() const {
+    require(chosen_ != nullptr, "AutoLinearSolver: solve before factorize");
+    return *chosen_;
+  }
+  /// Sets chosen_ for the pattern of A; true if it has already factorized A.
+  bool choose(const CscMatrix& A) {
+    std::unique_ptr<LinearSolver> klu;
+    auto blocksPay = [&](const BorderedBandSolver::Structure& s) {
+      if (!BorderedBandSolver::pays(s)) return false;
+      if (s.solveCost() <= 1.5 * static_cast<double>(A.rowIdx.size())) return true;
+      klu = makeLinearSolver(LinearSolverKind::Klu);
+      klu->analyze(A);
+      klu->factorize(A);
+      const FactorSize f = klu->factorSize();
+      return s.solveCost() <= 1.5 * (f.nnzL + f.nnzU);
+    };
+    chosen_ = BorderedBandSolver::analyzedIf(A, blocksPay);
+    if (chosen_) return false;
+    const bool factorized = klu != nullptr;
+    if (!klu) {
+      klu = makeLinearSolver(LinearSolverKind::Klu);
+      klu->analyze(A);
+    }
+    chosen_ = std::move(klu);
+    return factorized;
+  }
+
   std::unique_ptr<LinearSolver> chosen_;
-  bool decided_ = false;
 };
 
 }  // namespace

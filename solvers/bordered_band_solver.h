@@ -14,6 +14,7 @@
 // unstable without pivoting across levels), the factorization falls back to KLU.
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -41,6 +42,10 @@ class BorderedBandSolver final : public LinearSolver {
   /// unknowns, a border of at most 24, at least 64 unknowns.
   static bool pays(const Structure& s);
 
+  /// An analyzed solver for the pattern of A if `accept` takes the structure of its
+  /// ordering, else null: one breadth-first search serves the decision and the analysis.
+  static std::unique_ptr<BorderedBandSolver> analyzedIf(const CscMatrix& A,
+                                                        const std::function<bool(const Structure&)>& accept);
   void analyze(const CscMatrix& A) override;
   void factorize(const CscMatrix& A) override;
   void solve(double* b) override;
@@ -54,6 +59,7 @@ class BorderedBandSolver final : public LinearSolver {
 
  private:
   struct Ordering;
+  void analyze(const CscMatrix& A, Ordering&& o);
   /// Y = A_II⁻¹ A_IB and the LU of the Schur complement S = A_BB − A_BI Y; throws
   /// SingularMatrixError on a vanishing pivot of S.
   void formSchur();
