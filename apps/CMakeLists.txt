@@ -1,5 +1,5 @@
 # apps: the command-line program (run, check) and its run.json and progress bars.
-add_library(slidebeam_cli STATIC progress.cpp run.cpp stop_signal.cpp
+add_library(slidebeam_cli STATIC memory_limit.cpp progress.cpp run.cpp stop_signal.cpp
   study/plan.cpp study/reduction.cpp study/study.cpp study/study_mpi.cpp)
 target_include_directories(slidebeam_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slidebeam_cli PUBLIC slidebeam_scene)

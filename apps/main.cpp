@@ -9,6 +9,7 @@
 
 #include <climits>
 
+#include "apps/memory_limit.h"
 #include "apps/run.h"
 #include "apps/stop_signal.h"
 #include "apps/study/study.h"
@@ -25,6 +26,7 @@ int cli(int argc, char** argv);
 // Nothing escapes: every error becomes a message and an exit code (never an abort).
 int main(int argc, char** argv) {
   try {
+    slidebeam::limitAddressSpaceToMemory();  // a model too big fails with a message, not SIGKILL
     return cli(argc, argv);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "slidebeam: out of memory\n");

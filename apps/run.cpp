@@ -149,7 +149,16 @@ class CliObserver final : public RunObserver {
     pvd_ = out.pvdPath();
     setup_ = wall_();
     writeStatus(dir_, "running", "", s.t, RunCounters{}, wall_(), opt_.scene, csv_, pvd_);
-    stopOnSignalWhileSolving();  // from here a signal ends the run after its step
+    // From here a signal ends the run after its step, or inside it after the grace period.
+    char reason[256];
+    std::snprintf(reason, sizeof reason,
+                  "stopped by a signal inside a step that had not ended %g s later; sensors.csv and the listed "
+                  "frames hold what was written before; the counters were not recorded",
+                  stopGraceSeconds());
+    stopOnSignalWhileSolving(dir_ + "/run.json",
+                             statusJson("interrupted", reason, s.t, RunCounters{}, wall_(), opt_.scene, csv_, pvd_),
+                             "\nslidebeam: stopped by a signal inside a step (it had not ended within the grace "
+                             "period); the output written before is complete\n");
     isStarted_ = true;
   }
   void analysisStarted(const Analysis& a) override { bar_ = std::make_unique<Progress>(opt_.quiet, a.name()); }
@@ -213,7 +222,7 @@ int runScene(const RunOptions& opt, const std::atomic<bool>* stop) {
     std::fprintf(stderr, "%s\n", e.what());
     return kInputError;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\n", opt.scene.c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s\n", opt.scene.c_str(), describe(e).c_str());
     return kOtherError;
   }
   return runLoadedScene(scene, opt, stop);

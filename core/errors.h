@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <typeinfo>
@@ -114,6 +115,8 @@ inline void require(bool condition, const std::string& message) {
 /// "what (its class)" for an exception that is not one of slidebeam's own: where a run
 /// ends on an unexpected error, the message names what was thrown.
 inline std::string describe(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory: the model needs more memory than this process may use (std::bad_alloc)";
   int status = 0;
   char* name = abi::__cxa_demangle(typeid(e).name(), nullptr, nullptr, &status);
   const std::string cls = status == 0 && name ? name : typeid(e).name();

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "output/partial_file.h"
 
 namespace slidebeam {
 namespace {
@@ -118,6 +119,7 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
   const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
   std::snprintf(buf, sizeof buf, "_%05d.vtu", frames());
   const std::string file = stem_ + buf, path = dir_ + "/" + file;
+  const PartialFileMark partial(path);
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot write VTK frame '" + path + "': " + std::strerror(errno));
   const bool ok = std::fwrite(xml.data(), 1, xml.size(), f) == xml.size() &&
@@ -134,6 +136,7 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
 
 void VtkSeriesWriter::writeIndex() {
   const std::string path = pvdPath(), tmp = path + ".tmp";
+  const PartialFileMark partial(tmp);
   std::string s =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
