@@ -1,5 +1,6 @@
 #include "output/csv_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -13,6 +14,10 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
     : path_(path), ncol_(columns.size()) {
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  // A buffer that holds a whole row (at most 20 characters per value): each row then
+  // reaches the file in one write() at its flush, so a process ended between system calls
+  // (a signal's exit inside a step, apps/stop_signal.h) never leaves a torn row.
+  std::setvbuf(f_, nullptr, _IOFBF, std::max<std::size_t>(BUFSIZ, 24 * (columns.size() + 1)));
   std::fputs(csvField(first).c_str(), f_);
   for (const auto& c : columns) std::fprintf(f_, ",%s", c.c_str());
   std::fputc('\n', f_);

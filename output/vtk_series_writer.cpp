@@ -84,7 +84,11 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
   const auto pointData = d.pointArrays(), cellData = d.cellArrays();
   if (!allFinite(d.x()) || !allFinite(d.y()) || !allFinite(pointData) || !allFinite(cellData))
     throw NumericalError("the state to draw at t = " + std::to_string(t) + " is not finite; no VTK frame written", t);
-  std::string xml, data;
+  // The frame's text and data in buffers kept from frame to frame: fresh ones of a few
+  // hundred kB each frame cost page faults (glibc maps them anew above its threshold).
+  std::string &xml = xml_, &data = data_;
+  xml.clear();
+  data.clear();
   char buf[256];
   xml +=
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "

@@ -34,6 +34,7 @@ class VtkSeriesWriter {
   std::vector<std::string> files_;
   std::size_t indexed_ = 0;  // frames listed in the .pvd on disk
   double lastIndex_ = -1e300;
+  std::string xml_, data_;  // the frame being written (capacity kept between frames)
 };
 
 }  // namespace slidebeam
