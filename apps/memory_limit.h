@@ -3,7 +3,7 @@
 // OOM killer later ends the process with SIGKILL, with no message and run.json left at
 // "running". With the address space limited to the memory the process could ever use,
 // such an allocation fails at once (std::bad_alloc) and the run ends as a failure,
-// "out of memory", exit 3, with run.json saying so.
+// "out of memory", exit 1 (kOtherError), with run.json saying so.
 #pragma once
 #include <cstdint>
 

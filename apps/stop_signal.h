@@ -1,7 +1,8 @@
 // SIGINT and SIGTERM for the command line. While a run solves, a signal sets the stop
 // flag: the analysis finishes its step, writes a valid output and ends with 130. A step
 // can take minutes on a model of millions of elements (one factorization, one frame), so
-// the signal also starts a grace period (10 s, or SLIDEBEAM_STOP_GRACE seconds): a run
+// the signal also starts a grace period (10 s, or SLIDEBEAM_STOP_GRACE seconds rounded up
+// to whole seconds): a run
 // still going when it ends, or a second signal, ends the process inside the step, as
 // during set-up (reading the scene, numbering and allocating a large model, where no step
 // comes to check the flag): it removes the file being written, if any (a frame must not

@@ -84,8 +84,9 @@ void VtkSeriesWriter::write(double t, const Drawing& d) {
   const auto pointData = d.pointArrays(), cellData = d.cellArrays();
   if (!allFinite(d.x()) || !allFinite(d.y()) || !allFinite(pointData) || !allFinite(cellData))
     throw NumericalError("the state to draw at t = " + std::to_string(t) + " is not finite; no VTK frame written", t);
-  // The frame's text and data in buffers kept from frame to frame: fresh ones of a few
-  // hundred kB each frame cost page faults (glibc maps them anew above its threshold).
+  // The frame's text and data in buffers kept from frame to frame: fresh ones (about
+  // 110 kB a frame on the spaghetti) cost its output a third more time (performance.md,
+  // session 16).
   std::string &xml = xml_, &data = data_;
   xml.clear();
   data.clear();

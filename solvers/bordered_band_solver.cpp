@@ -366,11 +366,14 @@ class AutoLinearSolver final : public LinearSolver {
   /// Sets chosen_ for the pattern of A; true if it has already factorized A.
   bool choose(const CscMatrix& A) {
     std::unique_ptr<LinearSolver> klu;
+    auto analyzedKlu = [&] {
+      klu = makeLinearSolver(LinearSolverKind::Klu);
+      klu->analyze(A);
+    };
     auto blocksPay = [&](const BorderedBandSolver::Structure& s) {
       if (!BorderedBandSolver::pays(s)) return false;
       if (s.solveCost() <= 1.5 * static_cast<double>(A.rowIdx.size())) return true;
-      klu = makeLinearSolver(LinearSolverKind::Klu);
-      klu->analyze(A);
+      analyzedKlu();
       klu->factorize(A);
       const FactorSize f = klu->factorSize();
       return s.solveCost() <= 1.5 * (f.nnzL + f.nnzU);
@@ -378,10 +381,7 @@ class AutoLinearSolver final : public LinearSolver {
     chosen_ = BorderedBandSolver::analyzedIf(A, blocksPay);
     if (chosen_) return false;
     const bool factorized = klu != nullptr;
-    if (!klu) {
-      klu = makeLinearSolver(LinearSolverKind::Klu);
-      klu->analyze(A);
-    }
+    if (!factorized) analyzedKlu();
     chosen_ = std::move(klu);
     return factorized;
   }
