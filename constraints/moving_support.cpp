@@ -1,13 +1,47 @@
 #include "constraints/moving_support.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "constraints/constraint_row.h"
 #include "core/errors.h"
 #include "output/drawing.h"
 
 namespace slidebeam {
+namespace {
+
+// p(t) = c0 + cx gx(t) + cy gy(t) + ca gangle(t): the coordinate that a ground frame's
+// row fixes (T-24a), from the frame's motion functions (any may be absent).
+class FrameRowMotion final : public TimeFunction {
+ public:
+  FrameRowMotion(double c0, std::array<std::pair<double, TimeFunctionPtr>, 3> terms)
+      : c0_(c0), terms_(std::move(terms)) {}
+  TimeValue eval(double t) const override {
+    TimeValue v{c0_, 0, 0};
+    for (const auto& [c, f] : terms_)
+      if (f && c != 0.0) {
+        const TimeValue fv = f->eval(t);
+        v.p += c * fv.p;
+        v.v += c * fv.v;
+        v.a += c * fv.a;
+      }
+    return v;
+  }
+  double value(double t) const override {
+    double p = c0_;
+    for (const auto& [c, f] : terms_)
+      if (f && c != 0.0) p += c * f->value(t);
+    return p;
+  }
+
+ private:
+  double c0_;
+  std::array<std::pair<double, TimeFunctionPtr>, 3> terms_;
+};
+
+}  // namespace
 
 MovingSupport::MovingSupport(std::string name, SlidingBeam2D& beam, double xi, FrameSpec frame, Options opt,
                              DofMap& dofs)
@@ -36,6 +70,47 @@ MovingSupport::MovingSupport(std::string name, SlidingBeam2D& beam, double xi, F
   mult0_ = dofs.addMultipliers(static_cast<int>(rows_.size()), this);
 }
 
+// (T-24a). Decided here, not in the constructor: a guide built later may make the end's
+// domain mortal.
+void MovingSupport::prepare(DofMap& dofs) {
+  const int n = static_cast<int>(rows_.size());
+  eliminated_.assign(n, -1);
+  eliminatedSlope_.assign(n, 0.0);
+  const bool endNode = node_ == 0 || node_ == beam_.numNodes() - 1;
+  const bool numberKept = k_ < 0 || (endNode && !beam_.mortal(domain_));
+  if (frame_.onBody() || !numberKept) return;
+  const auto P0 = beam_.origin();
+  const auto e1 = beam_.toGlobal(1.0, 0.0);
+  const double cb = e1[0], sb = e1[1], beta = std::atan2(sb, cb);
+  const double al = frame_.angle - beta;  // the frame's axis in the beam frame
+  const std::string who = "movingSupport '" + name() + "'";
+  for (int r = 0; r < n; ++r) {
+    TimeFunctionPtr f;
+    if (rows_[r] == FrameRowKind::Rotation) {
+      // β + θ − α(t) = 0: θ = α(t) − β.
+      f = std::make_shared<FrameRowMotion>(al, std::array<std::pair<double, TimeFunctionPtr>, 3>{
+                                                   {{0.0, nullptr}, {0.0, nullptr}, {1.0, frame_.gangle}}});
+      eliminated_[r] = beam_.coord(node_, 2);
+      eliminatedSlope_[r] = 1.0;
+    } else {
+      // The row's direction in the beam frame, (e0, e1) of point_on_frame.h: it fixes ũ2
+      // alone when e0 vanishes (to round-off of the two angles) in a frame that does not
+      // turn; then e1 (ũ2 − ob1(t)) = 0 with ob1 the frame origin's e2-component.
+      const bool ax = rows_[r] == FrameRowKind::Axial;
+      const double c0 = ax ? std::cos(al) : -std::sin(al), c1 = ax ? std::sin(al) : std::cos(al);
+      if (frame_.gangle || std::abs(c0) > 1e-14 || term_) continue;
+      const double ob1 = -sb * (frame_.lx - P0[0]) + cb * (frame_.ly - P0[1]);
+      f = std::make_shared<FrameRowMotion>(
+          ob1, std::array<std::pair<double, TimeFunctionPtr>, 3>{{{-sb, frame_.gx}, {cb, frame_.gy}, {0.0, nullptr}}});
+      eliminated_[r] = beam_.coord(node_, 1);
+      eliminatedSlope_[r] = c1 > 0 ? 1.0 : -1.0;
+    }
+    dofs.drive(eliminated_[r], f, who);
+    dofs.setMultiplierActive(mult0_ + r, false);
+    anyEliminated_ = true;
+  }
+}
+
 void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
   frame_.resolve(dofs);
   // At a domain boundary the node follows the boundary through re-referencing (§T-14.1).
@@ -45,8 +120,14 @@ void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
   }
   pts_.clear();
   blocks_.clear();
+  eliminatedIndex_.assign(rows_.size(), -1);
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     pts_.push_back(PointOnFrame::make(beam_, node_, domain_, frame_, dofs.multIndex(mult0_ + static_cast<int>(r))));
+    if (eliminated_[r] >= 0) {
+      eliminatedIndex_[r] = dofs.index(eliminated_[r]);
+      blocks_.push_back(BlockId{});
+      continue;
+    }
     blocks_.push_back(pattern.addBlock(pts_.back().idx, shapeFor(frame_)));
     if (term_ && rows_[r] == FrameRowKind::Transverse)
       reaction_.bind(beam_, beam_.node(node_).xi, pts_.back().idx[8], frame_, pattern);
@@ -56,22 +137,18 @@ void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
 void MovingSupport::addResidual(const Eval& e, double* r) const {
   const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t k = 0; k < rows_.size(); ++k)
-    rowResidual<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k], o}, pts_[k].idx.data(), e, r);
+    if (eliminated_[k] < 0)
+      rowResidual<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k], o}, pts_[k].idx.data(), e, r);
   if (term_) reaction_.addResidual(e, r);
 }
 
 void MovingSupport::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
   const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t k = 0; k < rows_.size(); ++k)
-    rowJacobian<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k], o}, pts_[k].idx.data(), e, c, blocks_[k],
-                                 J);
+    if (eliminated_[k] < 0)
+      rowJacobian<PointOnFrame::N>(PointOnFrameRow{pts_[k], frame_, rows_[k], o}, pts_[k].idx.data(), e, c, blocks_[k],
+                                   J);
   if (term_) reaction_.addJacobian(e, c, J);
-}
-
-std::optional<double> MovingSupport::lambda(FrameRowKind row, const Eval& e) const {
-  for (std::size_t k = 0; k < rows_.size(); ++k)
-    if (rows_[k] == row) return e.z[pts_[k].idx[8]];
-  return std::nullopt;
 }
 
 std::string MovingSupport::multiplierLabel(int i) const {
@@ -98,8 +175,10 @@ std::vector<std::string> MovingSupport::reactionFields() const {
   return f;
 }
 
-double MovingSupport::reaction(int id, const Eval& e, const double*) const {
-  return lambda(rows_.at(id), e).value_or(std::numeric_limits<double>::quiet_NaN());
+double MovingSupport::reaction(int id, const Eval& e, const double* residual) const {
+  // An eliminated row: r_j + (∂C/∂q_j) λ = 0 would hold with the multiplier, (T-29).
+  if (eliminated_.at(id) >= 0) return -residual[eliminatedIndex_[id]] / eliminatedSlope_[id];
+  return e.z[pts_[id].idx[8]];
 }
 
 FrameSpec sectionFrame(const SlidingBeam2D& beam, double x) {

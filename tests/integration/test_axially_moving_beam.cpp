@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "elements/sliding_beam2d.h"
+#include "output/reaction_sensor.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {
@@ -42,6 +43,53 @@ TEST(AxiallyMovingBeam, AtRestAgreesWithAConventionalPrestrainedBeam) {
   EXPECT_LT(diff[2], 2e-3);  // of a 0.4 m lift
   EXPECT_LT(sbfChange[1], sbfChange[0]);
   EXPECT_LT(gebtChange[1], gebtChange[0]);
+}
+
+// Root mean square of the second differences of v over the samples with t > t0: a
+// reaction that alternates from step to step has one of the size of the alternation.
+double roughness(const std::vector<double>& t, const std::vector<double>& v, double t0) {
+  double s = 0;
+  int n = 0;
+  for (std::size_t i = 2; i < v.size(); ++i)
+    if (t[i - 2] > t0) {
+      const double d = v[i] - 2 * v[i - 1] + v[i - 2];
+      s += d * d;
+      ++n;
+    }
+  return std::sqrt(s / n);
+}
+
+TEST(AxiallyMovingBeam, LiftReactionAgreesWithAConventionalBeamAndDoesNotRing) {
+  // The support's transverse reaction against the GEBT twin's reaction of its prescribed
+  // lift. After t = T the lift's acceleration jumps to zero; a multiplier row rang there
+  // under the trapezoidal rule (every step alternating by ±0.005 around 0.027 N at
+  // n = 64); the eliminated row (docs/theory.md (T-24a)) does not.
+  std::vector<double> diff, rough, roughGebt;
+  for (int n : {16, 32, 64}) {
+    const auto s = test::runModel("models/paper/axially_moving_beam.xml",
+                                  {{"v0", "0"}, {"n1", std::to_string(n)}, {"n2", std::to_string(n)}});
+    Scene g = test::loadModel("models/benchmarks/axially_moving_beam_gebt.xml", {{"n", std::to_string(2 * n)}});
+    const Component& lift = *g.model.system().find("right_lift");
+    g.model.addSensor<ReactionSensor>("lift", lift, std::vector<std::string>{"lambda"});
+    const auto gc = test::runLoaded(g);
+    const auto t = s.col("t"), ls = s.col("lift.lambda_transverse"), lg = gc.col("lift.lambda_u2");
+    ASSERT_EQ(ls.size(), lg.size());
+    diff.push_back(maxDiff(ls, lg));
+    rough.push_back(roughness(t, ls, 1.1));
+    roughGebt.push_back(roughness(t, lg, 1.1));
+  }
+  std::printf("[table] moving beam v0=0 max |lambda_SBF - lambda_GEBT| of the lift (n per half 16,32,64): %.3e %.3e "
+              "%.3e N\n",
+              diff[0], diff[1], diff[2]);
+  std::printf("[table] moving beam v0=0 roughness of the lift reaction after T, SBF %.3e %.3e %.3e, GEBT %.3e %.3e "
+              "%.3e N\n",
+              rough[0], rough[1], rough[2], roughGebt[0], roughGebt[1], roughGebt[2]);
+  for (int k = 0; k < 3; ++k) EXPECT_LT(rough[k], 2 * roughGebt[k]) << k;  // the ring was 400x at n = 64
+  // First order in the element length (a shear force at the end of linear elements): the
+  // difference halves with every refinement.
+  EXPECT_LT(diff[1], 0.6 * diff[0]);
+  EXPECT_LT(diff[2], 0.6 * diff[1]);
+  EXPECT_LT(diff[2], 0.025);  // of a reaction of up to 0.36 N
 }
 
 TEST(AxiallyMovingBeam, MidSpanAmplitudeGrowsWithTheTransportSpeed) {
