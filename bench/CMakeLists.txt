@@ -9,3 +9,7 @@ foreach(b bench_eigen bench_kernels bench_newton bench_runs)
   target_link_libraries(${b} PRIVATE slidebeam_bench_support benchmark::benchmark_main)
   slidebeam_target_options(${b})
 endforeach()
+# A measurement for docs/performance.md (how fast a kept iteration matrix goes stale).
+add_executable(matrix_drift matrix_drift.cpp)
+target_link_libraries(matrix_drift PRIVATE slidebeam_bench_support)
+slidebeam_target_options(matrix_drift)

@@ -70,3 +70,7 @@ for nn in ("8", "256", "4096"):
               f"(Newton/step {s['newton_per_step']:.2f} vs {g['newton_per_step']:.2f})")
 PY
 rm -rf "$T"
+
+echo; echo "== How fast a kept iteration matrix goes stale (docs/performance.md, Session 17) =="
+"$B/bench/matrix_drift" models/paper/axially_moving_beam.xml v0=0
+"$B/bench/matrix_drift" models/benchmarks/axially_moving_beam_gebt.xml

@@ -358,6 +358,9 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // with the iteration's contraction M adds the factor 1/(1 − θ) = 1 + η.
       const double estimate = gammaTest * rho * (1.0 + std::min(eta, 1.0));
       residualTestable = opt_.residualTest && std::isfinite(rho) && gammaTest > 0;
+      if (debug && it > 1)
+        std::fprintf(stderr, "  residual test: rho %.3e gamma %.3g (step %.3g, matrix %.3g) estimate %.3e\n", rho,
+                     gammaTest, gammaStep, gammaMatrix_, estimate);
       if (opt_.residualTest && it > 1 && (rho == 0.0 || (residualTestable && estimate <= opt_.residualSafety))) {
         accept(it == 2 ? gammaTest * rho : secondIncrement);
         return;

@@ -78,12 +78,14 @@ TEST(AxiallyMovingBeam, LiftReactionAgreesWithAConventionalBeamAndDoesNotRing) {
     rough.push_back(roughness(t, ls, 1.1));
     roughGebt.push_back(roughness(t, lg, 1.1));
   }
-  std::printf("[table] moving beam v0=0 max |lambda_SBF - lambda_GEBT| of the lift (n per half 16,32,64): %.3e %.3e "
-              "%.3e N\n",
-              diff[0], diff[1], diff[2]);
-  std::printf("[table] moving beam v0=0 roughness of the lift reaction after T, SBF %.3e %.3e %.3e, GEBT %.3e %.3e "
-              "%.3e N\n",
-              rough[0], rough[1], rough[2], roughGebt[0], roughGebt[1], roughGebt[2]);
+  std::printf(
+      "[table] moving beam v0=0 max |lambda_SBF - lambda_GEBT| of the lift (n per half 16,32,64): %.3e %.3e "
+      "%.3e N\n",
+      diff[0], diff[1], diff[2]);
+  std::printf(
+      "[table] moving beam v0=0 roughness of the lift reaction after T, SBF %.3e %.3e %.3e, GEBT %.3e %.3e "
+      "%.3e N\n",
+      rough[0], rough[1], rough[2], roughGebt[0], roughGebt[1], roughGebt[2]);
   for (int k = 0; k < 3; ++k) EXPECT_LT(rough[k], 2 * roughGebt[k]) << k;  // the ring was 400x at n = 64
   // First order in the element length (a shear force at the end of linear elements): the
   // difference halves with every refinement.
