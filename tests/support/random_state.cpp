@@ -1,5 +1,7 @@
 #include "tests/support/random_state.h"
 
+#include <gtest/gtest.h>
+
 #include "tests/support/finite_difference.h"
 
 namespace slidebeam::test {
@@ -46,6 +48,14 @@ TangentCheck checkTangents(System& sys, const State& s) {
     (part == 0 ? out.k : part == 1 ? out.d : out.m) = d;
   }
   return out;
+}
+
+void expectExactTangents(System& sys, State s, double amp, unsigned seed, double k, double dm) {
+  perturb(sys, s, amp, seed);
+  const TangentCheck c = checkTangents(sys, s);
+  EXPECT_LT(c.k, k);
+  EXPECT_LT(c.d, dm);
+  EXPECT_LT(c.m, dm);
 }
 
 }  // namespace slidebeam::test

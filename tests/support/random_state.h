@@ -19,5 +19,8 @@ struct TangentCheck {
   double k = 0, d = 0, m = 0;
 };
 TangentCheck checkTangents(System& sys, const State& s);
+/// checkTangents at s perturbed by `amp` with `seed` (the model's tangent test): fails the
+/// calling test where ∂r/∂z differs by more than `k` or ∂r/∂ż, ∂r/∂z̈ by more than `dm`.
+void expectExactTangents(System& sys, State s, double amp, unsigned seed, double k = 1e-6, double dm = 1e-7);
 
 }  // namespace slidebeam::test

@@ -32,12 +32,7 @@ class ArcBeam : public ::testing::Test {
 };
 
 TEST_F(ArcBeam, TangentsMatchFiniteDifferences) {
-  State s = m.system().makeState();
-  test::perturb(m.system(), s, 0.2, 3);
-  const auto c = test::checkTangents(m.system(), s);
-  EXPECT_LT(c.k, 1e-6);
-  EXPECT_LT(c.d, 1e-9);
-  EXPECT_LT(c.m, 1e-9);
+  test::expectExactTangents(m.system(), m.system().makeState(), 0.2, 3, 1e-6, 1e-9);
 }
 
 TEST_F(ArcBeam, MassAndStiffnessAreSymmetric) {

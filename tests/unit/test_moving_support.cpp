@@ -105,12 +105,7 @@ TEST_F(SupportedCantilever, EliminatedRowsKeepTheTangentsExact) {
   Model m;
   build(m, false, 0.6, 0.0);
   m.finalize();
-  State s = m.system().makeState(0.2, false);
-  test::perturb(m.system(), s, 0.05, 11);
-  const auto c = test::checkTangents(m.system(), s);
-  EXPECT_LT(c.k, 1e-6);
-  EXPECT_LT(c.d, 1e-7);
-  EXPECT_LT(c.m, 1e-7);
+  test::expectExactTangents(m.system(), m.system().makeState(0.2, false), 0.05, 11);
 }
 
 TEST_F(SupportedCantilever, SupportMovingWithTimeDrivesTheCoordinate) {

@@ -24,12 +24,8 @@ namespace {
 
 void expectExactTangents(Model& m, unsigned seed, double amp = 0.1) {
   m.finalize();
-  State s = m.system().makeState(0.2, false);  // arbitrary (inconsistent) states are fine here
-  test::perturb(m.system(), s, amp, seed);
-  const auto c = test::checkTangents(m.system(), s);
-  EXPECT_LT(c.k, 1e-6);
-  EXPECT_LT(c.d, 1e-7);
-  EXPECT_LT(c.m, 1e-7);
+  // Arbitrary (inconsistent) states are fine here.
+  test::expectExactTangents(m.system(), m.system().makeState(0.2, false), amp, seed);
 }
 
 // Two bodies and a short conventional beam.

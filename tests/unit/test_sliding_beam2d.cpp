@@ -48,12 +48,7 @@ TEST(SlidingBeam2D, AssembledTangentsMatchFiniteDifferences) {
   PrismaticGuide::Options guide;
   guide.fixRotation = true;
   guidedBeam(m, guide);
-  State s = m.system().makeState(0.3);
-  test::perturb(m.system(), s, 0.05, 17);
-  const auto c = test::checkTangents(m.system(), s);
-  EXPECT_LT(c.k, 1e-6);
-  EXPECT_LT(c.d, 1e-7);
-  EXPECT_LT(c.m, 1e-7);
+  test::expectExactTangents(m.system(), m.system().makeState(0.3), 0.05, 17);
 }
 
 TEST(SlidingBeam2D, OpeningTermOffKeepsTangentsExact) {
