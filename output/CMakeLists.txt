@@ -1,6 +1,6 @@
 # output: sensors, energy account, sensors.csv and the ParaView series, drawing.
 slidebeam_layer(output
-  SOURCES csv_writer.cpp drawing.cpp energy_account.cpp output.cpp partial_file.cpp reaction_sensor.cpp
+  SOURCES csv_reader.cpp csv_writer.cpp drawing.cpp energy_account.cpp output.cpp partial_file.cpp reaction_sensor.cpp
           sensor_table.cpp vtk_series_writer.cpp
   PUBLIC slidebeam_core)
 

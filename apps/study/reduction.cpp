@@ -2,14 +2,13 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
-#include <sstream>
 
 #include "core/errors.h"
 #include "core/expression.h"
+#include "output/csv_reader.h"
 
 namespace slidebeam::study {
 
@@ -291,32 +290,10 @@ double Reduction::evaluate(const SensorTable& sensors) const {
 }
 
 SensorTable readSensorsCsv(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError("cannot read " + path);
-  std::string line, cell;
-  if (!std::getline(f, line)) throw InputError(path + ": empty");
-  std::vector<std::string> cols;
-  std::stringstream hs(line);
-  std::getline(hs, cell, ',');  // t
-  while (std::getline(hs, cell, ',')) cols.push_back(cell);
-  SensorTable t(cols);
-  while (std::getline(f, line)) {
-    std::vector<double> v;
-    std::stringstream ls(line);
-    double time = kNaN;
-    bool first = true;
-    while (std::getline(ls, cell, ',')) {
-      const double x = cell.empty() ? kNaN : std::strtod(cell.c_str(), nullptr);
-      if (first)
-        time = x;
-      else
-        v.push_back(x);
-      first = false;
-    }
-    if (!line.empty() && line.back() == ',') v.push_back(kNaN);
-    if (v.size() != cols.size()) break;  // a torn last row of an interrupted run
-    t.addRow(time, v);
-  }
+  const CsvTable c = readCsvTable(path);  // a torn last row (an interrupted run) is left out
+  if (c.header.empty() || c.header[0] != "t") throw InputError(path + ": the first column is not t");
+  SensorTable t(std::vector<std::string>(c.header.begin() + 1, c.header.end()));
+  for (const auto& r : c.rows) t.addRow(r[0], std::vector<double>(r.begin() + 1, r.end()));
   return t;
 }
 

@@ -4,13 +4,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "apps/run.h"
-#include "output/csv_writer.h"
+#include "core/errors.h"
+#include "output/csv_reader.h"
 #include "scene/standard_tags.h"
 
 namespace slidebeam::test {
@@ -25,37 +23,14 @@ std::vector<double> Csv::col(const std::string& name) const {
   throw std::runtime_error("sensors.csv has no column '" + name + "'");
 }
 
-namespace {
-
-double cellValue(const std::string& cell) {
-  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
-  char* end = nullptr;
-  const double v = std::strtod(cell.c_str(), &end);
-  return *end == '\0' ? v : std::numeric_limits<double>::quiet_NaN();
-}
-
-}  // namespace
-
 Csv readCsv(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  Csv c;
-  std::string line;
-  // RFC 4180 lines end in CRLF; ours in LF. Either is read.
-  auto chomp = [](std::string& l) {
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-  };
-  std::getline(f, line);
-  chomp(line);
-  c.header = splitCsvLine(line);
-  while (std::getline(f, line)) {
-    chomp(line);
-    std::vector<double> r;
-    for (const auto& cell : splitCsvLine(line)) r.push_back(cellValue(cell));
-    while (r.size() < c.header.size()) r.push_back(std::numeric_limits<double>::quiet_NaN());
-    c.rows.push_back(r);
+  CsvTable t;
+  try {
+    t = readCsvTable(path);
+  } catch (const InputError& e) {
+    throw std::runtime_error(e.what());
   }
-  return c;
+  return {std::move(t.header), std::move(t.rows)};
 }
 
 long readCsvIfValid(const std::string& path) {

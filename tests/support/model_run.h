@@ -17,7 +17,8 @@ struct Csv {
   std::size_t size() const { return rows.size(); }
 };
 
-/// Reads a CSV file with a header (RFC 4180 quoting; cells that are not numbers, such
+/// Reads a CSV file with a header through readCsvTable (output/csv_reader.h: RFC 4180
+/// quoting, a torn last line left out; cells that are not numbers, such
 /// as a study's status and reason, read as NaN).
 Csv readCsv(const std::string& path);
 /// Rows of a CSV file, or -1 while it does not exist or cannot be read.
