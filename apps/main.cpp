@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
   try {
     slidebeam::limitAddressSpaceToMemory();  // a model too big fails with a message, not SIGKILL
     return cli(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "slidebeam: out of memory\n");
+  } catch (const std::bad_alloc&) {  // describe()'s words, printed without allocating
+    std::fprintf(stderr, "slidebeam: error: %s\n", slidebeam::kOutOfMemory);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slidebeam: error: %s\n", slidebeam::describe(e).c_str());
   } catch (...) {

@@ -112,11 +112,15 @@ inline void require(bool condition, const std::string& message) {
   if (!condition) throw PreconditionError(message);
 }
 
+/// What describe() says of std::bad_alloc; a constant, so that a handler can print it
+/// without allocating.
+inline constexpr const char* kOutOfMemory =
+    "out of memory: the model needs more memory than this process may use (std::bad_alloc)";
+
 /// "what (its class)" for an exception that is not one of slidebeam's own: where a run
 /// ends on an unexpected error, the message names what was thrown.
 inline std::string describe(const std::exception& e) {
-  if (dynamic_cast<const std::bad_alloc*>(&e))
-    return "out of memory: the model needs more memory than this process may use (std::bad_alloc)";
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return kOutOfMemory;
   int status = 0;
   char* name = abi::__cxa_demangle(typeid(e).name(), nullptr, nullptr, &status);
   const std::string cls = status == 0 && name ? name : typeid(e).name();
