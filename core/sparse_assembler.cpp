@@ -19,7 +19,7 @@ BlockId SparseAssembler::addBlock(std::span<const int> indices, Shape shape) {
   blockDim_.push_back(n);
   blockShape_.push_back(shape);
   blockIdx_.insert(blockIdx_.end(), indices.begin(), indices.end());
-  BlockId b{nSlots_, n};
+  BlockId b{nSlots_, n, shape == Shape::Arrow};
   nSlots_ += n * n;
   return b;
 }

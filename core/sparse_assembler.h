@@ -13,8 +13,9 @@ namespace slidebeam {
 
 /// Handle of a declared block.
 struct BlockId {
-  int offset = -1;  // first slot in the slot table (cumulative n² of earlier blocks)
-  int n = 0;        // block dimension
+  int offset = -1;     // first slot in the slot table (cumulative n² of earlier blocks)
+  int n = 0;           // block dimension
+  bool arrow = false;  // declared Shape::Arrow: only its last row and column are kept
 };
 
 /// Compressed sparse column matrix (0-based, sorted row indices per column).
