@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
   }
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(nu + sys.dofs().nDriven());
   for (int k : {1, 10})
-    for (int variant : {0, 1, 2}) {
-      const bool skipBorder = variant >= 1, rescale = variant == 2;
+    for (int variant : {0, 1, 2, 3}) {
+      const bool skipBorder = variant == 1 || variant == 2, rescale = variant >= 2;
       std::vector<double> theta[4];
       for (std::size_t n = 0; n + k < states.size() && states[n].t <= tTo; n += 5) {
         const State &a = states[n], &b = states[n + k], &before = states[n + k - 1];
@@ -153,9 +153,10 @@ int main(int argc, char** argv) {
         }
       }
       std::printf("%s, k = %d steps kept%s, median over %zu steps in t = [%g, %g]:", argv[1], k,
-                  rescale      ? ", border renewed, M rows rescaled"
-                  : skipBorder ? ", border renewed"
-                               : "",
+                  rescale && skipBorder ? ", border renewed, rows rescaled"
+                  : rescale             ? ", rows rescaled"
+                  : skipBorder          ? ", border renewed"
+                                        : "",
                   theta[0].size(), tFrom, tTo);
       for (int p = 0; p < 4; ++p) std::printf("  theta_%s %.3e", names[p], median(theta[p]));
       std::printf("\n");
