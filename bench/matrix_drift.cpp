@@ -8,7 +8,8 @@
 //
 // in the weights W of the increment norm (T-35). Usage:
 //   matrix_drift MODEL [name=value ...]   (MODEL relative to the source tree)
-// prints the median θ over the steps of t ∈ [tFrom, tTo] for k = 1 and k = 10.
+// prints the median θ over every fifth step of the middle fifth of the model's first
+// <dynamic> analysis (trapezoidal), for k = 1 and k = 10.
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -17,6 +18,7 @@
 
 #include "bench/bench_support.h"
 #include "elements/sliding_beam2d.h"
+#include "solvers/analysis.h"
 #include "solvers/linear_solver.h"
 #include "solvers/newton.h"
 #include "solvers/time_integrator.h"
@@ -54,10 +56,12 @@ Eigen::VectorXd differenceTimes(const CscMatrix& A, const CscMatrix& B, const Ei
 
 // Row scales l_i(b)/l_i(a) of the sliding beam's node rows (the inertia of an element
 // is proportional to its domain's material length, (T-11)); a node shared by two domains
-// gets the mean; 1 elsewhere, or everywhere without a sliding beam named "beam".
+// gets the mean; 1 elsewhere, or everywhere without a sliding beam (the model's first).
 Eigen::VectorXd lengthScales(System& sys, const State& a, const State& b) {
   Eigen::VectorXd s = Eigen::VectorXd::Ones(a.z.size());
-  const auto* beam = dynamic_cast<const SlidingBeam2D*>(sys.find("beam"));
+  const SlidingBeam2D* beam = nullptr;
+  for (const auto& c : sys.components())
+    if (!beam) beam = dynamic_cast<const SlidingBeam2D*>(c.get());
   if (!beam) return s;
   std::vector<double> sum(beam->numNodes(), 0.0), count(beam->numNodes(), 0.0);
   for (int e = 0; e < beam->numElements(); ++e) {
@@ -103,13 +107,22 @@ int main(int argc, char** argv) {
   Model& m = sc.model;
   if (!m.system().finalized()) m.finalize();
   System& sys = m.system();
-  IntegratorOptions o;
+  const DynamicAnalysis* dyn = nullptr;
+  for (const auto& a : m.analyses())
+    if (!dyn) dyn = dynamic_cast<const DynamicAnalysis*>(a.get());
+  if (!dyn || dyn->options().scheme != IntegratorOptions::Scheme::Trapezoidal) {
+    std::fprintf(stderr, "matrix_drift: %s has no trapezoidal <dynamic> analysis\n", argv[1]);
+    return 2;
+  }
+  IntegratorOptions o = dyn->options();
   o.newton.modified = false;
   const double h = o.dt, kd = 2.0 / h, km = 4.0 / (h * h), scale = km;
   TimeIntegrator ti(sys, o);
-  State s = sys.makeState(0.0);
+  State s = sys.makeState(m.startTime());
   ti.initialize(s);
-  const double tFrom = 2.0, tTo = 3.0;
+  // The middle fifth of the run.
+  const double t0 = m.startTime(), tEnd = dyn->endTime(t0);
+  const double tFrom = t0 + 0.4 * (tEnd - t0), tTo = t0 + 0.6 * (tEnd - t0);
   const int nf = sys.dofs().nFree(), nu = sys.nUnknowns();
   std::vector<State> states;
   while (s.t < tTo + 11 * h - 1e-12) {
@@ -134,7 +147,8 @@ int main(int argc, char** argv) {
     for (int variant : {0, 1, 2, 3}) {
       const bool skipBorder = variant == 1 || variant == 2, rescale = variant >= 2;
       std::vector<double> theta[4];
-      for (std::size_t n = 0; n + k < states.size() && states[n].t <= tTo; n += 5) {
+      const std::size_t stride = std::max<std::size_t>(1, states.size() / 200);
+      for (std::size_t n = 0; n + k < states.size() && states[n].t <= tTo; n += stride) {
         const State &a = states[n], &b = states[n + k], &before = states[n + k - 1];
         // The correction Newton finds at step n+k: q less its predictor q + h v + h²/2 a.
         Eigen::VectorXd d = Eigen::VectorXd::Zero(nu);
