@@ -76,6 +76,7 @@ void MovingSupport::prepare(DofMap& dofs) {
   const int n = static_cast<int>(rows_.size());
   eliminated_.assign(n, -1);
   eliminatedSlope_.assign(n, 0.0);
+  multiplierRows_ = n;
   const bool endNode = node_ == 0 || node_ == beam_.numNodes() - 1;
   const bool numberKept = k_ < 0 || (endNode && !beam_.mortal(domain_));
   if (frame_.onBody() || !numberKept) return;
@@ -107,7 +108,7 @@ void MovingSupport::prepare(DofMap& dofs) {
     }
     dofs.drive(eliminated_[r], f, who);
     dofs.setMultiplierActive(mult0_ + r, false);
-    anyEliminated_ = true;
+    --multiplierRows_;
   }
 }
 
@@ -135,6 +136,7 @@ void MovingSupport::bind(const DofMap& dofs, SparseAssembler& pattern) {
 }
 
 void MovingSupport::addResidual(const Eval& e, double* r) const {
+  if (multiplierRows_ == 0) return;  // no row left (term_ needs the transverse multiplier)
   const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t k = 0; k < rows_.size(); ++k)
     if (eliminated_[k] < 0)
@@ -143,6 +145,7 @@ void MovingSupport::addResidual(const Eval& e, double* r) const {
 }
 
 void MovingSupport::addJacobian(const Eval& e, const JacobianCoefficients& c, SparseAssembler& J) const {
+  if (multiplierRows_ == 0) return;
   const FrameOffset o = frame_.offsetAt(e.t);
   for (std::size_t k = 0; k < rows_.size(); ++k)
     if (eliminated_[k] < 0)

@@ -54,7 +54,7 @@ class MovingSupport final : public Component {
   /// of the active rows (a sensor cannot ask for a row the support does not have); of an
   /// eliminated row, the multiplier it would have, −R_j/(∂C/∂q_j) from (T-29).
   std::vector<std::string> reactionFields() const override;
-  bool reactionsNeedResidual() const override { return anyEliminated_; }
+  bool reactionsNeedResidual() const override { return multiplierRows_ < static_cast<int>(rows_.size()); }
   double reaction(int id, const Eval& e, const double* residual) const override;
 
  private:
@@ -67,7 +67,7 @@ class MovingSupport final : public Component {
   std::vector<CoordId> eliminated_;
   std::vector<double> eliminatedSlope_;
   std::vector<int> eliminatedIndex_;
-  bool anyEliminated_ = false;
+  int multiplierRows_ = 0;  // rows not eliminated
   MultId mult0_ = -1;
   std::vector<PointOnFrame> pts_;
   std::vector<BlockId> blocks_;

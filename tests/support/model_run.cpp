@@ -8,29 +8,24 @@
 
 #include "apps/run.h"
 #include "core/errors.h"
-#include "output/csv_reader.h"
 #include "scene/standard_tags.h"
 
 namespace slidebeam::test {
 
 std::vector<double> Csv::col(const std::string& name) const {
-  for (std::size_t j = 0; j < header.size(); ++j)
-    if (header[j] == name) {
-      std::vector<double> v;
-      for (const auto& r : rows) v.push_back(r[j]);
-      return v;
-    }
-  throw std::runtime_error("sensors.csv has no column '" + name + "'");
+  const int j = column(name);
+  if (j < 0) throw std::runtime_error("sensors.csv has no column '" + name + "'");
+  std::vector<double> v;
+  for (const auto& r : rows) v.push_back(r[j]);
+  return v;
 }
 
 Csv readCsv(const std::string& path) {
-  CsvTable t;
   try {
-    t = readCsvTable(path);
+    return {readCsvTable(path)};
   } catch (const InputError& e) {
     throw std::runtime_error(e.what());
   }
-  return {std::move(t.header), std::move(t.rows)};
 }
 
 long readCsvIfValid(const std::string& path) {

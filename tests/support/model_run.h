@@ -4,14 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "output/csv_reader.h"
 #include "scene/loader.h"
 #include "solvers/eigen_analysis.h"
 
 namespace slidebeam::test {
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;  ///< NaN for empty cells
+struct Csv : CsvTable {
   /// Column by name; fails the test (throws) if absent.
   std::vector<double> col(const std::string& name) const;
   std::size_t size() const { return rows.size(); }
