@@ -30,13 +30,8 @@ namespace {
 // columns scaled by 1/(βh²) as the step problem scales them.
 CscMatrix part(System& sys, const State& s, JacobianCoefficients c, double scale) {
   sys.jacobian(s.eval(), c);
-  CscMatrix J = sys.matrix();
-  const int nf = sys.dofs().nFree();
-  for (int j = 0; j < J.n; ++j)
-    for (int k = J.colPtr[j]; k < J.colPtr[j + 1]; ++k) {
-      if (j >= nf) J.values[k] *= scale;
-      if (J.rowIdx[k] >= nf) J.values[k] *= scale;
-    }
+  CscMatrix J;
+  scaleMultiplierBlock(sys.matrix(), sys.dofs().nFree(), scale, J);
   return J;
 }
 

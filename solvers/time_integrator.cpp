@@ -7,6 +7,19 @@
 
 namespace slidebeam {
 
+void scaleMultiplierBlock(const CscMatrix& J, int nFree, double s, CscMatrix& out) {
+  // Assignments into `out`'s storage: no allocation once it has held a matrix this size.
+  out.n = J.n;
+  out.colPtr = J.colPtr;
+  out.rowIdx = J.rowIdx;
+  out.values.resize(J.values.size());
+  for (int j = 0; j < J.n; ++j) {
+    const double cs = j >= nFree ? s : 1.0;
+    for (int k = J.colPtr[j]; k < J.colPtr[j + 1]; ++k)
+      out.values[k] = J.values[k] * (J.rowIdx[k] >= nFree ? cs * s : cs);
+  }
+}
+
 // The algebraic system of one step: unknowns x = (q_{n+1}, λ̂), λ = s λ̂ with s = 1/(βh²).
 // With the step's known parts p = q_n + h v_n + h²(½−β) a_n, b_v = v_n + h(1−γ) a_n and
 // b_q = (α_m a_n − α_f q̈_n)/(1−α_f), an iterate q gives a = (q − p)/(βh²),
@@ -22,7 +35,8 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
         p_(buffers.p),
         bv_(buffers.bv),
         bq_(buffers.bq),
-        full_(buffers.full) {
+        full_(buffers.full),
+        J_(buffers.J) {
     x_ = s0;  // same sizes every step: no allocation after the first
     x_.t = s0.t + h;
     sys_.applyDriven(x_);
@@ -87,12 +101,7 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   const CscMatrix& jacobian(const Eigen::VectorXd& x) override {
     setState(x);
     sys_.jacobian(x_.eval(), {1.0, kd_, km_});
-    J_ = sys_.matrix();
-    for (int j = 0; j < J_.n; ++j)
-      for (int k = J_.colPtr[j]; k < J_.colPtr[j + 1]; ++k) {
-        if (j >= nf_) J_.values[k] *= scale_;
-        if (J_.rowIdx[k] >= nf_) J_.values[k] *= scale_;
-      }
+    scaleMultiplierBlock(sys_.matrix(), nf_, scale_, J_);
     return J_;
   }
   State& state() { return x_; }
@@ -105,7 +114,7 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   Eigen::ArrayXd &p_, &bv_, &bq_;
   const Eigen::VectorXd* guessA_;
   Eigen::VectorXd& full_;
-  CscMatrix J_;
+  CscMatrix& J_;  // the scaled iteration matrix, in the integrator's buffers (no allocation per step)
 };
 
 TimeIntegrator::TimeIntegrator(System& sys, IntegratorOptions opt)

@@ -22,6 +22,10 @@
 
 namespace slidebeam {
 
+/// J with its multiplier rows and columns (index ≥ nFree) scaled by s = 1/(βh²), the
+/// step's scaling of §T-8.2, written into `out` (reusing its storage).
+void scaleMultiplierBlock(const CscMatrix& J, int nFree, double s, CscMatrix& out);
+
 struct IntegratorOptions {
   enum class Scheme { Trapezoidal, GeneralizedAlpha };
   Scheme scheme = Scheme::Trapezoidal;
@@ -70,6 +74,7 @@ class TimeIntegrator {
   struct StepBuffers {
     Eigen::ArrayXd p, bv, bq;
     Eigen::VectorXd full;
+    CscMatrix J;
   };
   /// One step of size h; throws ConvergenceError when Newton fails, and then leaves s and
   /// the pseudo-accelerations a_n as they were (the halving retries from them).
