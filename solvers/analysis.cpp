@@ -142,6 +142,8 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     const double before = due ? energy() : 0.0;
     if (due) topologyEvent(sys, s, rc.counters);
     TimeIntegrator ti(sys, opt_);
+    // The states inside halved steps are terms of the energy account's work sums (T-37).
+    ti.setSubstepObserver([&](const State& x) { out.substep(x); });
     CounterRecord<TimeIntegrator> record(ti, rc.counters);
     ti.initialize(s);
     // The event's energy change includes the rates the restart makes consistent, and the
