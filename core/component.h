@@ -104,6 +104,11 @@ class Component : public CoordinateOwner {
   virtual std::vector<std::string> defaultReactionFields() const { return reactionFields(); }
   virtual std::vector<ReactionColumn> reactionColumns(const std::vector<std::string>& fields) const;
   virtual bool reactionsNeedResidual() const { return false; }
+  /// Whether the reactions are constraint forces: multipliers, or the residuals of driven
+  /// rows (T-29). They balance accelerations, and so carry the parasitic modes of the time
+  /// scheme, which the output filters out (docs/theory.md (T-33a)). A force element's
+  /// reactions follow from positions and rates: false, the default.
+  virtual bool reactionsAreConstraintForces() const { return false; }
   /// Value of reaction column `id` [N, N m, or the unit the column states]; NaN when not
   /// available at this state (written as an empty cell).
   virtual double reaction(int id, const Eval& e, const double* residual) const;

@@ -31,31 +31,74 @@ Output::Output(const System& sys, const std::vector<std::unique_ptr<Sensor>>& se
     csv_ = std::make_unique<CsvWriter>(opt_.dir + "/sensors.csv", table_.columns());
     if (opt_.vtk) vtk_ = std::make_unique<VtkSeriesWriter>(opt_.dir, opt_.stem);
   }
+  int column = opt_.loadFactorColumn ? 1 : 0;
   for (const auto& s : sensors) {
     needResidual_ = needResidual_ || s->needsResidual();
     needEnergy_ = needEnergy_ || s->needsEnergy();
+    const int n = static_cast<int>(s->components().size());
+    if (s->reportsConstraintForces() && n > 0) {
+      reactionColumns_.push_back({column, n});
+      reactionsNeedResidual_ = reactionsNeedResidual_ || s->needsResidual();
+    }
+    column += n;
   }
 }
 
-void Output::writeRow(const State& s) {
-  std::vector<double> v;
+SensorContext Output::context(const State& s, Eigen::VectorXd& r, bool residual) const {
   // The energy account has just evaluated the residual at this state: reuse it.
-  Eigen::VectorXd r;
   const Eigen::VectorXd* res = nullptr;
-  if (needResidual_ && needEnergy_) {
+  if (residual && needEnergy_) {
     res = &energy_.residual();
-  } else if (needResidual_) {
+  } else if (residual) {
     sys_.residual(s.eval(), r);
     res = &r;
   }
-  SensorContext c{sys_, s, res, needEnergy_ ? &energy_ : nullptr};
+  return SensorContext{sys_, s, res, needEnergy_ ? &energy_ : nullptr};
+}
+
+void Output::writeRow(const State& s, bool dynamic) {
+  std::vector<double> v;
+  Eigen::VectorXd r;
+  const SensorContext c = context(s, r, needResidual_);
   if (opt_.loadFactorColumn) v.push_back(s.loadFactor);
   for (const auto& sn : sensors_) sn->evaluate(c, v);
+  if (dynamic && filterOn_) {
+    recordReactions(s, &v);
+    if (filter_.filtered(raw_)) {
+      std::size_t i = 0;
+      for (const auto& [first, count] : reactionColumns_)
+        for (int j = 0; j < count; ++j) v[first + j] = raw_[i++];
+    }
+  }
   if (csv_) csv_->row(s.t, v);
   if (opt_.keepTable) table_.addRow(s.t, v);
   ++rows_;
   lastRowT_ = s.t;
   haveRow_ = true;
+}
+
+void Output::recordReactions(const State& s, const std::vector<double>* row) {
+  raw_.clear();
+  if (row) {
+    for (const auto& [first, count] : reactionColumns_)
+      raw_.insert(raw_.end(), row->begin() + first, row->begin() + first + count);
+  } else {
+    // Only the constraint-force sensors, in the order of their columns.
+    Eigen::VectorXd r;
+    const SensorContext c = context(s, r, reactionsNeedResidual_);
+    for (const auto& sn : sensors_)
+      if (sn->reportsConstraintForces()) sn->evaluate(c, raw_);
+  }
+  filter_.record(s.t, raw_);
+  lastStateT_ = s.t;
+}
+
+bool Output::rowSoon(const State& s) const {
+  // The next row is due at t0 + k·every (rowCount_ = k); the filter needs the
+  // ReactionFilter::kPoints − 1 states before it, at about the last step's size apart.
+  if (opt_.sensorEvery <= 0) return true;
+  const double h = s.t - lastStateT_, next = t0_ + static_cast<double>(rowCount_) * opt_.sensorEvery;
+  return !(h > 0) || next - s.t <= (ReactionFilter::kPoints - 0.5) * h;
 }
 
 void Output::writeFrame(const State& s) {
@@ -73,11 +116,15 @@ void Output::staticIncrement(const State& s, bool final) {
   writeFrame(s);
 }
 
-void Output::dynamicStart(const State& s, double tEnd) {
+void Output::dynamicStart(const State& s, double tEnd, bool undampedModes) {
   vtkEvery_ = opt_.vtkEvery < 0 ? (tEnd - s.t) / 20.0 : opt_.vtkEvery;
   t0_ = s.t;
   rowCount_ = frameCount_ = 1;
+  // The start is consistent (§T-8.3): free of the modes, the first state of the history.
+  filterOn_ = opt_.filterReactions && undampedModes && !reactionColumns_.empty();
+  filter_.clear();
   referenceState(s);
+  if (filterOn_) recordReactions(s, nullptr);
 }
 
 void Output::referenceState(const State& s) {
@@ -105,12 +152,22 @@ bool due(double t, double t0, double every, long& k) {
 void Output::step(const State& s) {
   const bool row = due(s.t, t0_, opt_.sensorEvery, rowCount_);
   if (needEnergy_) energy_.update(sys_, s, row);  // energies only for the rows written
-  if (row) writeRow(s);
+  if (row) {
+    writeRow(s, true);
+  } else if (filterOn_) {
+    // The states before a row are its filter's history (T-33a); far from one, skipped.
+    if (rowSoon(s))
+      recordReactions(s, nullptr);
+    else
+      filter_.clear();
+    lastStateT_ = s.t;
+  }
   if (due(s.t, t0_, vtkEvery_, frameCount_)) writeFrame(s);
 }
 
 void Output::substep(const State& s) {
   if (needEnergy_) energy_.update(sys_, s, false);
+  if (filterOn_) recordReactions(s, nullptr);  // a state of the history like any step
 }
 
 void Output::pathIncrement(const State& s, int k) {
@@ -125,6 +182,11 @@ void Output::pathIncrement(const State& s, int k) {
 
 void Output::topologyEvent(const State& s, double dE) {
   if (needEnergy_) energy_.event(sys_, s, dE);
+  // The restart is consistent (§T-14.5): the history starts again at it.
+  if (filterOn_) {
+    filter_.clear();
+    recordReactions(s, nullptr);
+  }
 }
 
 void Output::finish(const State& s) {

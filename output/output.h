@@ -8,6 +8,7 @@
 
 #include "output/csv_writer.h"
 #include "output/energy_account.h"
+#include "output/reaction_filter.h"
 #include "output/sensor.h"
 #include "output/sensor_table.h"
 #include "output/vtk_series_writer.h"
@@ -25,6 +26,9 @@ struct OutputOptions {
   bool allLoadSteps = false;      ///< write every static load increment (same t)
   bool keepTable = true;          ///< keep the rows in memory too (table())
   bool loadFactorColumn = false;  ///< a column `lambda` (the state's load factor) after `t`
+  /// Report constraint forces filtered in time where the scheme leaves parasitic modes
+  /// undamped (output/reaction_filter.h, docs/theory.md (T-33a)); false writes them raw.
+  bool filterReactions = true;
 };
 
 class Output {
@@ -33,7 +37,9 @@ class Output {
   /// A converged static load increment (final = the last one).
   void staticIncrement(const State& s, bool final);
   /// The start of a dynamic run over [s.t, tEnd]; writes s unless it was just written.
-  void dynamicStart(const State& s, double tEnd);
+  /// `undampedModes`: the time scheme leaves the parasitic modes of the constraint forces
+  /// undamped (spectral radius 1 at ωh → ∞), so that they are reported filtered (T-33a).
+  void dynamicStart(const State& s, double tEnd, bool undampedModes = false);
   /// A state the run reports as it is (the start of a dynamic run, the state an eigen
   /// analysis linearizes about): a row and a frame unless this time was just written.
   void referenceState(const State& s);
@@ -63,7 +69,18 @@ class Output {
   const EnergyAccount& energy() const { return energy_; }
 
  private:
-  void writeRow(const State& s);
+  /// A row at s; `dynamic`: s is a state of a time integration, whose constraint forces
+  /// enter the filter's history and are written filtered.
+  void writeRow(const State& s, bool dynamic = false);
+  /// The constraint-force columns of the sensors at s into the filter's history, from
+  /// `row` when it holds every column at s, else evaluated (only those sensors).
+  void recordReactions(const State& s, const std::vector<double>* row);
+  /// Whether a row may be due within the filter's reach of s (the states before a row
+  /// must be recorded).
+  bool rowSoon(const State& s) const;
+  /// What sensors read at s; the residual (into r, unless the energy account holds it)
+  /// only when `residual`.
+  SensorContext context(const State& s, Eigen::VectorXd& r, bool residual) const;
   void writeFrame(const State& s);
   const System& sys_;
   const std::vector<std::unique_ptr<Sensor>>& sensors_;
@@ -77,6 +94,14 @@ class Output {
   double lastRowT_ = -1e300, lastFrameT_ = -1e300, t0_ = 0, vtkEvery_ = 0;
   long rowCount_ = 1, frameCount_ = 1;  // the next output time is t0 + count·every
   bool haveRow_ = false;
+  // (T-33a): the row ranges [first, first + count) of constraint-force columns, the
+  // filter of their values, whether it is on (a dynamic run whose scheme leaves the modes
+  // undamped), and the time of the last state recorded.
+  std::vector<std::pair<int, int>> reactionColumns_;
+  ReactionFilter filter_;
+  bool filterOn_ = false, reactionsNeedResidual_ = false;
+  double lastStateT_ = 0;
+  std::vector<double> raw_;
 };
 
 /// Column names `<sensor>.<component>` of all sensors (without `t`).

@@ -15,6 +15,7 @@ class ReactionSensor final : public Sensor {
   std::vector<std::string> components() const override;
   void evaluate(const SensorContext& c, std::vector<double>& out) const override;
   bool needsResidual() const override { return component_.reactionsNeedResidual(); }
+  bool reportsConstraintForces() const override { return component_.reactionsAreConstraintForces(); }
 
  private:
   const Component& component_;

@@ -33,6 +33,10 @@ class Sensor {
   virtual void evaluate(const SensorContext& c, std::vector<double>& out) const = 0;
   virtual bool needsResidual() const { return false; }
   virtual bool needsEnergy() const { return false; }
+  /// Whether its values are constraint forces (multipliers, or driven rows' residuals),
+  /// which a time scheme's parasitic modes enter: the output then reports them filtered
+  /// in time (output/reaction_filter.h, docs/theory.md (T-33a)).
+  virtual bool reportsConstraintForces() const { return false; }
 
  private:
   std::string name_;

@@ -17,6 +17,7 @@ void registerOutputTags(TagRegistry& r) {
       if (o.vtkEvery < 0) t.fail("vtkEvery", "must not be negative");
     }
     o.vtk = t.flag("vtk", true);
+    o.filterReactions = t.choice("reactions", {"filtered", "raw"}, "filtered") == "filtered";
   });
   r.addSensor("energy", [](const Tag& t, SceneBuilder& b) {
     t.flag("energy", true);

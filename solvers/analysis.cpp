@@ -157,7 +157,7 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
       if (rc.counters.topologyLog.size() < 1000) rc.counters.topologyLog.push_back(line);
       out.topologyEvent(s, dE);
     }
-    if (first) out.dynamicStart(s, tEnd_);
+    if (first) out.dynamicStart(s, tEnd_, opt_.undampedAtInfinity());
     paused = false;
     if (!ti.run(
             s, tEnd_, [&](const State& x) { accepted(x, record); }, rc.stop, pause))

@@ -30,6 +30,9 @@ struct IntegratorOptions {
   enum class Scheme { Trapezoidal, GeneralizedAlpha };
   Scheme scheme = Scheme::Trapezoidal;
   double rhoInf = 0.9;  ///< spectral radius at infinity (generalized-α), 0..1
+  /// Whether the spectral radius at ωh → ∞ is 1 (the trapezoidal rule, generalized-α with
+  /// ρ∞ = 1): the parasitic modes of the constraint forces then never decay (T-33a).
+  bool undampedAtInfinity() const { return scheme == Scheme::Trapezoidal || rhoInf >= 1.0; }
   double dt = 1e-3;     ///< constant step [s]
   int maxHalvings = 0;  ///< step halvings allowed after a Newton failure
   NewtonOptions newton;

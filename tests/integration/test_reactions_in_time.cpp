@@ -1,0 +1,118 @@
+// Constraint forces of dynamic runs (docs/theory.md (T-33a)): after a jump in a prescribed
+// acceleration the trapezoidal rule's multipliers ring without bound, and the reported
+// reactions, filtered in time, follow the exact ones to second order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "tests/support/model_run.h"
+#include "tests/support/scene_fixture.h"
+
+namespace slidebeam {
+namespace {
+
+// A rigid crank (mass m, centre of mass at distance d from a revolute pivot at the origin)
+// spun up at a constant angular acceleration α until T, then turning at αT: at T the
+// prescribed acceleration jumps. The pivot's force on the crank is m times the
+// acceleration of its centre of mass, and the torque that drives it is (J + m d²) φ̈.
+class CrankSpunUpToAConstantRate : public ::testing::Test {
+ protected:
+  static constexpr double m = 2, J = 0.1, d = 0.3, alpha = 4, T = 0.5;
+
+  /// Largest error of the pivot force and the drive torque against the exact ones, over
+  /// t in (from, to).
+  struct Errors {
+    double force = 0, torque = 0;
+  };
+
+  static RunResult run(double dt, const std::string& integrator = "integrator=\"trapezoidal\"",
+                       const std::string& reactions = "filtered") {
+    const std::string xml = R"xml(
+<scene name="crank">
+  <rigidBody name="b" m="2" J="0.1" position="0.3 0"/>
+  <joint name="pivot" type="revolute" point1="0 0" body2="b" point2="-0.3 0"/>
+  <prescribe name="spin" body="b" coordinate="phi" value="t &lt; 0.5 ? 2*t^2 : 2*(t - 0.25)"
+             velocity="t &lt; 0.5 ? 4*t : 2" acceleration="t &lt; 0.5 ? 4 : 0"/>
+  <sensor name="pivot" constraint="pivot"/>
+  <sensor name="spin" constraint="spin"/>
+  <dynamic )xml" + integrator +
+                            " dt=\"" + test::formatNumber(dt) +
+                            R"xml(" tEnd="1.5"/>
+  <output vtk="0" reactions=")xml" +
+                            reactions + R"xml("/>
+</scene>)xml";
+    Scene sc = test::sceneFromText(xml);
+    RunResult r = sc.model.run();
+    EXPECT_TRUE(r.ok()) << r.reason;
+    return r;
+  }
+
+  static Errors errors(const RunResult& r, double from, double to) {
+    const auto t = r.sensors.column("t"), fx = r.sensors.column("pivot.lambda_x"),
+               fy = r.sensors.column("pivot.lambda_y"), tq = r.sensors.column("spin.phi");
+    Errors e;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (!(t[i] > from && t[i] < to)) continue;
+      const bool up = t[i] < T - 1e-12;
+      const double phi = up ? 0.5 * alpha * t[i] * t[i] : alpha * T * (t[i] - 0.5 * T);
+      const double w = up ? alpha * t[i] : alpha * T, a = up ? alpha : 0.0;
+      const double ex = m * d * (-a * std::sin(phi) - w * w * std::cos(phi));
+      const double ey = m * d * (a * std::cos(phi) - w * w * std::sin(phi));
+      e.force = std::max({e.force, std::abs(fx[i] - ex), std::abs(fy[i] - ey)});
+      e.torque = std::max(e.torque, std::abs(tq[i] - (J + m * d * d) * a));
+    }
+    return e;
+  }
+};
+
+// The defect the filter removes: raw multipliers after the jump are off by several
+// newtons at every step size, and the error grows with time (the mode n(−1)^n).
+TEST_F(CrankSpunUpToAConstantRate, RawReactionsRingWithoutBoundAfterTheJump) {
+  for (double dt : {1e-2, 5e-3}) {
+    const RunResult r = run(dt, "integrator=\"trapezoidal\"", "raw");
+    const Errors early = errors(r, T + 5 * dt, T + 0.1), late = errors(r, 1.4, 1.5);
+    std::printf("[table] crank, raw, dt = %g: pivot force error %.3g N after the jump, %.3g N at 1.4 s\n", dt,
+                early.force, late.force);
+    EXPECT_GT(early.force, 1.0);
+    EXPECT_GT(late.force, early.force);
+  }
+}
+
+// Filtered: second order before and after the jump. Measured (docs/validation.md): after
+// the jump 1.6e-4, 4.0e-5, 1.0e-5 N at dt = 1e-2, 5e-3, 2.5e-3, before it 1.05e-3,
+// 2.6e-4, 6.3e-5 N (raw before the jump: 9.7e-4, 2.5e-4, 6.2e-5 N).
+TEST_F(CrankSpunUpToAConstantRate, FilteredReactionsConvergeAtSecondOrderAcrossTheJump) {
+  Errors before[2], after[2], rawBefore[2];
+  const double dts[2] = {1e-2, 5e-3};
+  for (int i = 0; i < 2; ++i) {
+    const RunResult r = run(dts[i]), raw = run(dts[i], "integrator=\"trapezoidal\"", "raw");
+    before[i] = errors(r, 0.05, T);
+    after[i] = errors(r, T + 5 * dts[i], 1.5);
+    rawBefore[i] = errors(raw, 0.05, T);
+    std::printf("[table] crank, filtered, dt = %g: before the jump %.3g N (raw %.3g), after %.3g N; torque %.3g N m\n",
+                dts[i], before[i].force, rawBefore[i].force, after[i].force, after[i].torque);
+    // Within 20 % of the scheme's own error where nothing rings.
+    EXPECT_LT(before[i].force, 1.2 * rawBefore[i].force);
+  }
+  for (const Errors* e : {before, after}) {
+    EXPECT_GT(e[0].force / e[1].force, 3.0) << "second order: the error falls by 4 when dt halves";
+    EXPECT_GT(e[0].torque / e[1].torque, 3.0);
+  }
+  EXPECT_LT(after[1].force, 1e-4);
+}
+
+// Generalized-α with ρ∞ = 1 has the trapezoidal rule's undamped modes and is filtered;
+// below 1 the modes decay and the reactions are written as computed.
+TEST_F(CrankSpunUpToAConstantRate, GeneralizedAlphaIsFilteredOnlyWithoutDamping) {
+  const std::string alpha1 = "integrator=\"generalizedAlpha\" rhoInf=\"1\"",
+                    alpha09 = "integrator=\"generalizedAlpha\" rhoInf=\"0.9\"";
+  EXPECT_LT(errors(run(5e-3, alpha1), T + 0.025, 1.5).force, 1e-4);
+  EXPECT_GT(errors(run(5e-3, alpha1, "raw"), T + 0.025, 1.5).force, 1.0);
+  const RunResult damped = run(5e-3, alpha09), dampedRaw = run(5e-3, alpha09, "raw");
+  EXPECT_EQ(damped.sensors.column("pivot.lambda_y"), dampedRaw.sensors.column("pivot.lambda_y"));
+}
+
+}  // namespace
+}  // namespace slidebeam
