@@ -19,6 +19,7 @@
 #include "elements/loads/distributed_load.h"
 #include "elements/sliding_beam2d.h"
 #include "output/energy_sensor.h"
+#include "output/reaction_sensor.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {
@@ -242,6 +243,45 @@ TEST(Deployment, QuasiStaticDeploymentMatchesClampedCantileverStatics) {
     EXPECT_LT(d05, 0.02 * std::abs(ref)) << a;
     EXPECT_LT(d05, d10) << a;  // it is the dynamic response: it falls with the speed
   }
+}
+
+// The guide carries the beam's weight, 200 N/m over 6 m, while it is pushed out of the
+// sleeve (the shipped demo to 2 s, two topology events). Each event's restart starts the
+// trapezoidal rule's parasitic modes in the multipliers (docs/theory.md (T-33a)): raw,
+// the normal force is 6.2e5 N off the weight by 2 s, alternating from step to step. Filtered, it stays within
+// 63 N of the weight (measured: the dynamics of the push's ramps and of the overhang),
+// except in the four rows after each event, which are written raw.
+TEST(Deployment, TheGuideCarriesTheWeightThroughEveryEvent) {
+  const auto run = [](const std::string& reactions) {
+    Scene sc = test::loadModel("models/demos/spaghetti_deploy.xml", {{"tEnd", "2"}});
+    sc.model.output().filterReactions = reactions == "filtered";
+    sc.model.addSensor<ReactionSensor>("guide", *sc.model.find("guide"), std::vector<std::string>{"normal_force"});
+    RunResult r = sc.model.run();
+    EXPECT_TRUE(r.ok()) << r.reason;
+    return r;
+  };
+  const RunResult filtered = run("filtered"), raw = run("raw");
+  ASSERT_GE(filtered.counters.topologyEvents, 2);
+  const auto t = filtered.sensors.column("t"), f = filtered.sensors.column("guide.normal_force"),
+             fr = raw.sensors.column("guide.normal_force");
+  std::vector<double> events;
+  for (const std::string& line : filtered.counters.topologyLog) {
+    double te = 0;
+    if (line.find("elements per domain") != std::string::npos && std::sscanf(line.c_str(), "t = %lf", &te) == 1)
+      events.push_back(te);
+  }
+  double worst = 0, worstRaw = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    worstRaw = std::max(worstRaw, std::abs(fr[i] + 1200.0));
+    bool afterEvent = false;
+    for (double te : events) afterEvent = afterEvent || (t[i] > te + 1e-9 && t[i] < te + 4.5 * 5e-4);
+    if (!afterEvent) worst = std::max(worst, std::abs(f[i] + 1200.0));
+  }
+  std::printf(
+      "[table] deployment demo to 2 s: guide normal force off the weight by at most %.3g N filtered, %.3g N raw\n",
+      worst, worstRaw);
+  EXPECT_LT(worst, 100.0);
+  EXPECT_GT(worstRaw, 1e5) << "the raw multipliers must ring for this to test the filter";
 }
 
 // A straight beam sliding freely through the guide at speed v, nothing doing work: births,
