@@ -23,8 +23,8 @@ class Joint final : public Component {
   void checkInitial(const Eval& e) const override;
   WorkChannel workChannel() const override { return WorkChannel::Support; }
   std::string multiplierLabel(int i) const override;
-  /// Reactions lambda_<row> for every row (the multipliers; rows as rowName()).
   bool reactionsAreConstraintForces() const override { return true; }
+  /// Reactions lambda_<row> for every row (the multipliers; rows as rowName()).
   std::vector<std::string> reactionFields() const override;
   double reaction(int id, const Eval& e, const double* residual) const override;
   /// Name of row i: "x", "y", "rotation" or "normal".

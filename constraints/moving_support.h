@@ -50,10 +50,10 @@ class MovingSupport final : public Component {
   WorkChannel workChannel() const override { return WorkChannel::Support; }
   void draw(const Eval& e, Drawing& d) const override;
   std::string multiplierLabel(int i) const override;
+  bool reactionsAreConstraintForces() const override { return true; }
   /// Reactions lambda_axial, lambda_transverse, lambda_rotation [N, N m]: the multipliers
   /// of the active rows (a sensor cannot ask for a row the support does not have); of an
   /// eliminated row, the multiplier it would have, −R_j/(∂C/∂q_j) from (T-29).
-  bool reactionsAreConstraintForces() const override { return true; }
   std::vector<std::string> reactionFields() const override;
   bool reactionsNeedResidual() const override { return multiplierRows_ < static_cast<int>(rows_.size()); }
   double reaction(int id, const Eval& e, const double* residual) const override;

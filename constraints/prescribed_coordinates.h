@@ -25,10 +25,10 @@ class PrescribedCoordinates final : public Component {
   void bind(const DofMap& dofs, SparseAssembler&) override;
   void addResidual(const Eval&, double*) const override {}
   void addJacobian(const Eval&, const JacobianCoefficients&, SparseAssembler&) const override {}
+  bool reactionsAreConstraintForces() const override { return true; }
   /// Reactions: `reaction` gives one column per coordinate, R_j = r_j [N or N m] (the
   /// force the support exerts on the model, named by the coordinate); `lambda` adds
   /// λ_j = −R_j as lambda_<coordinate>. The reaction columns are always written.
-  bool reactionsAreConstraintForces() const override { return true; }
   std::vector<std::string> reactionFields() const override;
   std::vector<std::string> defaultReactionFields() const override { return {"reaction"}; }
   std::vector<ReactionColumn> reactionColumns(const std::vector<std::string>& fields) const override;

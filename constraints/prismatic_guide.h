@@ -53,8 +53,8 @@ class PrismaticGuide final : public Component {
   void draw(const Eval& e, Drawing& d) const override;
   std::string multiplierLabel(int i) const override;
 
-  /// Reaction columns lambda_axial, lambda_opening, normal_force, opening_term (below).
   bool reactionsAreConstraintForces() const override { return true; }
+  /// Reaction columns lambda_axial, lambda_opening, normal_force, opening_term (below).
   std::vector<std::string> reactionFields() const override;
   double reaction(int id, const Eval& e, const double* residual) const override;
   /// Reactions for sensors: multiplier of the opening section [N] (axial), of the

@@ -156,11 +156,12 @@ void Output::step(const State& s) {
     writeRow(s, true);
   } else if (filterOn_) {
     // The states before a row are its filter's history (T-33a); far from one, skipped.
-    if (rowSoon(s))
+    if (rowSoon(s)) {
       recordReactions(s, nullptr);
-    else
+    } else {
       filter_.clear();
-    lastStateT_ = s.t;
+      lastStateT_ = s.t;
+    }
   }
   if (due(s.t, t0_, vtkEvery_, frameCount_)) writeFrame(s);
 }

@@ -1,8 +1,8 @@
 #include "output/reaction_filter.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace slidebeam {
 
@@ -18,16 +18,27 @@ void ReactionFilter::record(double t, const std::vector<double>& raw) {
 }
 
 std::vector<double> ReactionFilter::weights(const double* t) {
-  // (T-33a) as a 5 × 5 system. Times relative to the newest state, in units of the span,
-  // keep it well conditioned for any step size.
+  double tau[kPoints];
+  relativeTimes(t, tau);
+  return weightsAt(tau);
+}
+
+void ReactionFilter::relativeTimes(const double* t, double* tau) {
+  // Relative to the newest state, in units of the span: the system below is then well
+  // conditioned for any step size.
+  const double span = t[0] - t[kPoints - 1];
+  for (int k = 0; k < kPoints; ++k) tau[k] = (t[k] - t[0]) / span;
+}
+
+std::vector<double> ReactionFilter::weightsAt(const double* tau) {
+  // (T-33a) as a 5 × 5 system.
   Eigen::Matrix<double, kPoints, kPoints> A;
   Eigen::Matrix<double, kPoints, 1> b = Eigen::Matrix<double, kPoints, 1>::Zero();
-  const double span = t[0] - t[kPoints - 1];
   for (int k = 0; k < kPoints; ++k) {
-    const double tau = (t[k] - t[0]) / span, sign = k % 2 ? -1.0 : 1.0;
+    const double sign = k % 2 ? -1.0 : 1.0;
     A(0, k) = 1.0;
-    A(1, k) = tau;
-    A(2, k) = tau * tau;
+    A(1, k) = tau[k];
+    A(2, k) = tau[k] * tau[k];
     A(3, k) = sign;
     A(4, k) = sign * k;
   }
@@ -38,29 +49,29 @@ std::vector<double> ReactionFilter::weights(const double* t) {
 
 bool ReactionFilter::filtered(std::vector<double>& out) const {
   if (!ready()) return false;
-  double t[kPoints];
+  double t[kPoints], tau[kPoints];
   const std::vector<double>* v[kPoints];
   for (int k = 0; k < kPoints; ++k) {
     const int i = (head_ - k + kPoints) % kPoints;
     t[k] = t_[i];
     v[k] = &v_[i];
   }
+  relativeTimes(t, tau);
+  // Equal steps give the same relative times every state: the weights are reused.
   bool same = w_.size() == kPoints;
-  for (int k = 0; k < kPoints; ++k) {
-    const double tau = (t[k] - t[0]) / (t[0] - t[kPoints - 1]);
-    same = same && std::abs(tau - tau_[k]) <= 1e-12;
-    tau_[k] = tau;
+  for (int k = 0; k < kPoints; ++k) same = same && std::abs(tau[k] - tau_[k]) <= 1e-12;
+  if (!same) {
+    std::copy(tau, tau + kPoints, tau_);
+    w_ = weightsAt(tau);
   }
-  if (!same) w_ = weights(t);
-  const std::vector<double>& w = w_;
   out = *v[0];
-  for (std::size_t j = 0; j < out.size(); ++j) {
+  for (std::size_t j = 0; j < out.size(); ++j) {  // every state holds the same columns
     double sum = 0.0;
     bool finite = true;
     for (int k = 0; k < kPoints; ++k) {
-      const double x = j < v[k]->size() ? (*v[k])[j] : std::numeric_limits<double>::quiet_NaN();
+      const double x = (*v[k])[j];
       finite = finite && std::isfinite(x);
-      sum += w[k] * x;
+      sum += w_[k] * x;
     }
     if (finite) out[j] = sum;
   }

@@ -34,6 +34,10 @@ class ReactionFilter {
   bool filtered(std::vector<double>& out) const;
 
  private:
+  /// (t_k − t_0)/(t_0 − t_4) of the five times, newest first.
+  static void relativeTimes(const double* t, double* tau);
+  /// The weights of weights() for relative times tau.
+  static std::vector<double> weightsAt(const double* tau);
   // Ring of the last kPoints states: times and values, the newest at head_.
   double t_[kPoints] = {};
   std::vector<double> v_[kPoints];
