@@ -146,6 +146,7 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     ti.setSubstepObserver([&](const State& x) { out.substep(x); });
     CounterRecord<TimeIntegrator> record(ti, rc.counters);
     ti.initialize(s);
+    logProjection(ti.lastProjection(), s.t, rc.counters);
     // The event's energy change includes the rates the restart makes consistent, and the
     // energy account restarts from that state (its work increments use the residual,
     // which holds the multipliers and accelerations).
@@ -165,6 +166,17 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     if (!paused) return true;  // tEnd reached
     due = true;
   }
+}
+
+void DynamicAnalysis::logProjection(const ConstraintProjection& p, double t, RunCounters& c) {
+  if (p.violation == 0.0) return;
+  c.projectedViolation = std::max(c.projectedViolation, p.violation);
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "t = %.9g s: positions moved onto the constraints by at most %.3g (violated by %.3g at %s; "
+                "docs/theory.md (T-34a))",
+                t, p.correction, p.violation, p.where.c_str());
+  if (c.topologyLog.size() < 1000) c.topologyLog.push_back(line);
 }
 
 void DynamicAnalysis::topologyEvent(System& sys, State& s, RunCounters& c) {

@@ -25,9 +25,12 @@ struct RunCounters {
   /// distance [tolerances of (T-35)].
   long auditedAccepts = 0, auditBeyondTolerance = 0;
   double auditMaxDistance = 0;
-  long topologyEvents = 0;                ///< re-referencings, domain deaths and births (docs/theory.md §T-14)
-  double transferEnergy = 0;              ///< [J] their total change of kinetic + strain energy
-  std::vector<std::string> topologyLog;   ///< one line per change, "t = ...: ..." (at most 1000)
+  long topologyEvents = 0;               ///< re-referencings, domain deaths and births (docs/theory.md §T-14)
+  double transferEnergy = 0;             ///< [J] their total change of kinetic + strain energy
+  std::vector<std::string> topologyLog;  ///< one line per change, "t = ...: ..." (at most 1000)
+  /// Largest constraint violation removed from the positions at a start or a restart
+  /// (T-34a), in the constraint rows' unit (a length for position rows); logged in topologyLog.
+  double projectedViolation = 0;
   double solverSeconds = 0;               ///< [s] wall time in the solvers, output excluded
   std::vector<PathEvent> criticalPoints;  ///< limit and bifurcation points met by path following
   std::string pathStop;                   ///< what ended a path-following analysis
@@ -89,10 +92,13 @@ class DynamicAnalysis final : public Analysis {
   bool run(System& sys, State& s, Output& out, RunControl& rc) override;
   double endTime(double) const override { return tEnd_; }
   const IntegratorOptions& options() const { return opt_; }
+  IntegratorOptions& options() { return opt_; }
 
  private:
   // Performs a topology event at s and logs it.
   static void topologyEvent(System& sys, State& s, RunCounters& c);
+  /// Logs what a (re)start's projection onto the constraints (T-34a) moved.
+  static void logProjection(const ConstraintProjection& p, double t, RunCounters& c);
   IntegratorOptions opt_;
   double tEnd_;
 };

@@ -1,8 +1,11 @@
-// Consistent initial rates and accelerations (docs/theory.md §T-8.3). Constraint time
+// Consistent initial positions, rates and accelerations (docs/theory.md §T-8.3). Constraint time
 // derivatives are taken along the trajectory z(τ) = z + τ ż (+ driven coordinates on
 // their functions) by central differences of the constraint rows C(z(τ), t + τ).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "core/errors.h"
@@ -22,6 +25,37 @@ Eigen::VectorXd constraintsAlong(System& sys, const State& s, double tau, bool w
   Eigen::VectorXd r;
   sys.residual(x.eval(), r);
   return r.segment(d.nFree(), d.nMult());
+}
+
+// [A C_Qᵀ; C_Q 0] at s, factored, with A = stiffness ∂r/∂q + mass ∂r/∂q̈ in the
+// coordinate block (the mass matrix of (T-34) for 0 and 1, the metric of (T-34a) for 1
+// and 1/(βh²)) and C_Q and the λ columns from ∂r/∂z.
+// `what` names the use in the error of a singular one.
+std::unique_ptr<LinearSolver> factorSaddlePointMatrix(System& sys, const State& s, LinearSolverKind kind,
+                                                      const char* what, double stiffness = 0.0, double mass = 1.0) {
+  const DofMap& d = sys.dofs();
+  const int nf = d.nFree(), nu = d.nUnknowns();
+  sys.jacobian(s.eval(), {stiffness, 0.0, mass});
+  const std::vector<double> Jm = sys.matrix().values;
+  sys.jacobian(s.eval(), {1.0, 0.0, 0.0});
+  CscMatrix A = sys.matrix();
+  for (int j = 0; j < nu; ++j)
+    for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k) {
+      const int i = A.rowIdx[k];
+      if (i < nf && j < nf) A.values[k] = Jm[k];
+    }
+  auto lin = makeLinearSolver(kind);
+  try {
+    lin->analyze(A);
+    lin->factorize(A);
+  } catch (const SingularMatrixError& e) {
+    std::ostringstream os;
+    os << what << ": the mass/constraint matrix is singular";
+    if (e.column() >= 0) os << " at " << d.label(e.column());
+    os << " (a coordinate without mass or constraint?)";
+    throw NumericalError(os.str(), s.t);
+  }
+  return lin;
 }
 
 }  // namespace
@@ -48,6 +82,48 @@ void makeVelocitiesConsistent(System& sys, State& s) {
   for (std::size_t c = 0; c < P.size(); ++c) s.zd[P[c]] += delta[static_cast<int>(c)];
 }
 
+ConstraintProjection projectPositionsOntoConstraints(System& sys, State& s, LinearSolverKind kind,
+                                                     double massCoefficient) {
+  const DofMap& d = sys.dofs();
+  const int nf = d.nFree(), nm = d.nMult();
+  ConstraintProjection p;
+  if (nm == 0) return p;
+  auto violation = [&](Eigen::VectorXd& c) {
+    sys.applyDriven(s);
+    Eigen::VectorXd r;
+    sys.residual(s.eval(), r);
+    c = r.segment(nf, nm);
+    int i = 0;
+    const double m = c.cwiseAbs().maxCoeff(&i);
+    return std::make_pair(m, i);
+  };
+  Eigen::VectorXd c;
+  const auto [c0, i0] = violation(c);
+  // A violation at the round-off of the coordinates is left alone (and not reported).
+  const double floor =
+      64 * std::numeric_limits<double>::epsilon() * std::max(1.0, s.z.head(nf).lpNorm<Eigen::Infinity>());
+  if (c0 <= floor) return p;
+  p.violation = c0;
+  p.where = d.label(nf + i0);
+  // (T-34a): a simplified Newton iteration on C(Q) = 0 with the metric K + c M, at most
+  // four corrections, until C no longer halves (its round-off floor) or vanishes.
+  auto lin = factorSaddlePointMatrix(sys, s, kind, "projection onto the constraints", 1.0, massCoefficient);
+  Eigen::VectorXd x(d.nUnknowns());
+  double prev = c0;
+  for (int pass = 0; pass < 4; ++pass) {
+    x.head(nf).setZero();
+    x.tail(nm) = -c;
+    lin->solve(x.data());
+    if (!x.allFinite()) throw NumericalError("projection onto the constraints: the correction is not finite", s.t);
+    for (int i = 0; i < nf; ++i) s.z[i] += x[i];
+    p.correction = std::max(p.correction, x.head(nf).cwiseAbs().maxCoeff());
+    const double now = violation(c).first;
+    if (now == 0.0 || now > 0.5 * prev) break;
+    prev = now;
+  }
+  return p;
+}
+
 void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind) {
   const DofMap& d = sys.dofs();
   const int nf = d.nFree(), nu = d.nUnknowns();
@@ -64,28 +140,8 @@ void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind) {
     const Eigen::VectorXd c0 = r0.segment(nf, d.nMult());
     r0.segment(nf, d.nMult()) = (cp - 2.0 * c0 + cm) / (tau * tau);
   }
-  // Matrix: ∂r/∂q̈ in the coordinate block, C_Q and the λ columns from ∂r/∂z.
-  sys.jacobian(s.eval(), {0.0, 0.0, 1.0});
-  const std::vector<double> Jm = sys.matrix().values;
-  sys.jacobian(s.eval(), {1.0, 0.0, 0.0});
-  CscMatrix A = sys.matrix();
-  for (int j = 0; j < nu; ++j)
-    for (int k = A.colPtr[j]; k < A.colPtr[j + 1]; ++k) {
-      const int i = A.rowIdx[k];
-      if (i < nf && j < nf) A.values[k] = Jm[k];
-    }
-  auto lin = makeLinearSolver(kind);
+  auto lin = factorSaddlePointMatrix(sys, s, kind, "consistent initial accelerations");
   Eigen::VectorXd x = -r0.head(nu);
-  try {
-    lin->analyze(A);
-    lin->factorize(A);
-  } catch (const SingularMatrixError& e) {
-    std::ostringstream os;
-    os << "consistent initial accelerations: the mass/constraint matrix is singular";
-    if (e.column() >= 0) os << " at " << d.label(e.column());
-    os << " (a coordinate without mass or constraint?)";
-    throw NumericalError(os.str(), s.t);
-  }
   lin->solve(x.data());
   if (!x.allFinite()) throw NumericalError("consistent initial accelerations are not finite", s.t);
   for (int i = 0; i < nf; ++i) s.zdd[i] = x[i];

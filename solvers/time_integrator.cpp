@@ -138,6 +138,9 @@ const IntegratorStats& TimeIntegrator::stats() const {
 
 void TimeIntegrator::initialize(State& s) {
   sys_.applyDriven(s);
+  projection_ = opt_.projectPositions
+                    ? projectPositionsOntoConstraints(sys_, s, opt_.linear, 1.0 / (beta_ * opt_.dt * opt_.dt))
+                    : ConstraintProjection{};
   makeVelocitiesConsistent(sys_, s);
   solveInitialAccelerations(sys_, s, opt_.linear);
   acc_ = s.zdd.head(sys_.dofs().nFree());

@@ -14,6 +14,7 @@
 #pragma once
 #include <atomic>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,17 @@ struct IntegratorOptions {
   int maxHalvings = 0;  ///< step halvings allowed after a Newton failure
   NewtonOptions newton;
   LinearSolverKind linear = LinearSolverKind::Auto;
+  /// Whether initialize() first moves the positions onto the constraints (T-34a). Off
+  /// only to show what a start that violates them does (tests).
+  bool projectPositions = true;
+};
+
+/// What projectPositionsOntoConstraints removed: the largest |C_i| before it, in the
+/// constraint row's unit (a length for position rows), the row's label, and the largest
+/// change of a free coordinate.
+struct ConstraintProjection {
+  double violation = 0, correction = 0;
+  std::string where;
 };
 
 struct IntegratorStats {
@@ -49,10 +61,12 @@ class TimeIntegrator {
   /// Throws PreconditionError for invalid options (dt ≤ 0, rhoInf outside [0, 1]).
   TimeIntegrator(System& sys, IntegratorOptions opt);
 
-  /// Makes the state consistent at s.t: rates of coordinates flagged by the model
-  /// (free domain boundaries) from the velocity constraints, then accelerations and
-  /// multipliers from the saddle-point system (docs/theory.md §T-8.3). Throws NumericalError.
+  /// Makes the state consistent at s.t: positions onto the constraints (T-34a), rates of coordinates flagged by the
+  /// model (free domain boundaries) from the velocity constraints, then accelerations and multipliers from the
+  /// saddle-point system (docs/theory.md §T-8.3). Throws NumericalError.
   void initialize(State& s);
+  /// What the last initialize() removed from the positions.
+  const ConstraintProjection& lastProjection() const { return projection_; }
   /// Advances s by one nominal step (with halvings if allowed). Throws NumericalError.
   void step(State& s);
   /// The same with step h (the last step of a run that is not a whole number of dt).
@@ -95,9 +109,15 @@ class TimeIntegrator {
   mutable IntegratorStats stats_;
   double hCurrent_ = 0;
   std::function<void(const State&)> substep_;
+  ConstraintProjection projection_;
 };
 
 /// Consistent initial conditions on their own (used by TimeIntegrator::initialize).
+/// Moves the free coordinates onto C(Q, t) = 0 by the smallest change in the metric
+/// K + c M (docs/theory.md (T-34a); c = 1/(βh²) [1/s²], the step's own weighting of the
+/// inertia); nothing when C vanishes exactly. Throws NumericalError.
+ConstraintProjection projectPositionsOntoConstraints(System& sys, State& s, LinearSolverKind kind,
+                                                     double massCoefficient);
 void makeVelocitiesConsistent(System& sys, State& s);
 /// Solves for q̈ (free coordinates) and λ at s; returns the pseudo-acceleration vector.
 void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind);

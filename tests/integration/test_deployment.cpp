@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <vector>
 
 #include "constraints/prescribed_coordinates.h"
 #include "constraints/prismatic_guide.h"
@@ -20,6 +21,7 @@
 #include "elements/sliding_beam2d.h"
 #include "output/energy_sensor.h"
 #include "output/reaction_sensor.h"
+#include "solvers/analysis.h"
 #include "tests/support/model_run.h"
 
 namespace slidebeam {
@@ -28,8 +30,9 @@ namespace {
 struct RunSpec {
   double ratio = 20, tEnd = 8;
   int nIn = 100, nOut = 500;
+  double dt = 5e-4;  // the shipped step [s]
   bool operator<(const RunSpec& o) const {
-    return std::tie(ratio, tEnd, nIn, nOut) < std::tie(o.ratio, o.tEnd, o.nIn, o.nOut);
+    return std::tie(ratio, tEnd, nIn, nOut, dt) < std::tie(o.ratio, o.tEnd, o.nIn, o.nOut, o.dt);
   }
 };
 
@@ -41,7 +44,8 @@ const RunResult& retrieval(const RunSpec& spec) {
   if (it != cache.end()) return it->second;
   Scene sc = test::loadModel("models/paper/sliding_spaghetti.xml", {{"tEnd", test::formatNumber(spec.tEnd)},
                                                                     {"n_in", std::to_string(spec.nIn)},
-                                                                    {"n_out", std::to_string(spec.nOut)}});
+                                                                    {"n_out", std::to_string(spec.nOut)},
+                                                                    {"dt", test::formatNumber(spec.dt)}});
   auto& beam = static_cast<SlidingBeam2D&>(*sc.model.find("beam"));
   SlidingBeam2D::Rereferencing r = beam.rereferencing();
   r.ratio = spec.ratio;
@@ -112,37 +116,60 @@ TEST(Retrieval, OnceInsideTheBeamMovesRigidlyWithTheRetrieval) {
   EXPECT_LT(std::abs(sum / k), A * T / (M_PI * W));
 }
 
-// Every event's energy change is booked in the transfer channel: across the step of an
-// event the balance moves by the steps' own drift plus at most 1 % of the event's change
-// and 1e-6 of the energy (the restart replaces the trapezoidal recursion's acceleration
-// by the consistent one, an O(h) effect measured at 1.1e-7 of the energy here; a change
-// left out of the account would move it by 100 % of itself). Until 5.8 s, before the
-// whip of the short end makes the balance alternate from step to step (unresolved in Δt,
-// docs/validation.md), which would hide an event's jump in the steps' own drift.
-TEST(Retrieval, EnergyBalanceClosesAcrossEveryEvent) {
-  const RunResult& r = retrieval({2.5, 5.8});
+// Every event's energy change is booked in the transfer channel. Across the step of an
+// event the balance moves by the steps' own drift (three times the largest of the 20
+// steps before) plus what the restart changes in that step's energy identity: it starts
+// from consistent accelerations and reactions instead of the recursion's (§T-14.5). That
+// part is a discretization effect: measured here, it falls 4-5x when Δt is halved (0.0137
+// → 0.0029 J at the event at 5.34 s). A change left out of the account would stay the
+// event's whole change at every Δt. So at each event the unbooked change is either within
+// 1 % of the event's change and 1e-6 of the energy, or at least halves with Δt. Until
+// 5.8 s, before the whip of the short end makes the balance alternate from step to step
+// (unresolved in Δt, docs/validation.md), which would hide an event's jump in the steps'
+// own drift.
+struct EventBalance {
+  double t, dE, missed, E;
+};
+std::vector<EventBalance> eventBalances(const RunResult& r) {
   const auto t = r.sensors.column("t"), bal = r.sensors.column("energy.balance"),
              T = r.sensors.column("energy.kinetic"), W = r.sensors.column("energy.strain");
-  int checked = 0;
-  double worst = 0;
+  std::vector<EventBalance> out;
   for (const std::string& line : r.counters.topologyLog) {
     double te, dE;
     if (std::sscanf(line.c_str(), "t = %lf s: energy change of the event %lf", &te, &dE) != 2) continue;
     const auto i = std::lower_bound(t.begin(), t.end(), te - 1e-9) - t.begin();
-    ASSERT_GE(i, 21);
-    ASSERT_LT(i + 1, static_cast<long>(t.size()));
+    EXPECT_GE(i, 21);
+    EXPECT_LT(i + 1, static_cast<long>(t.size()));
+    if (i < 21 || i + 1 >= static_cast<long>(t.size())) continue;
     double before = 0;
     for (long j = i - 20; j < i; ++j) before = std::max(before, std::abs(bal[j + 1] - bal[j]));
-    const double missed = std::max(0.0, std::abs(bal[i + 1] - bal[i]) - 3 * before), E = T[i] + W[i];
-    EXPECT_LE(missed, 0.01 * std::abs(dE) + 1e-6 * E) << line;
-    worst = std::max(worst, missed / E);
-    ++checked;
+    out.push_back({te, dE, std::max(0.0, std::abs(bal[i + 1] - bal[i]) - 3 * before), T[i] + W[i]});
   }
-  EXPECT_GE(checked, 3);
+  return out;
+}
+
+TEST(Retrieval, EnergyBalanceClosesAcrossEveryEvent) {
+  const RunResult& r = retrieval({2.5, 5.8});
+  const RunResult& fine = retrieval({2.5, 5.8, 100, 500, 2.5e-4});
+  const std::vector<EventBalance> ev = eventBalances(r), evFine = eventBalances(fine);
+  ASSERT_GE(ev.size(), 3u);
+  ASSERT_EQ(ev.size(), evFine.size()) << "the same events at both steps";
+  double worst = 0;
+  for (std::size_t k = 0; k < ev.size(); ++k) {
+    const EventBalance &e = ev[k], &f = evFine[k];
+    EXPECT_NEAR(e.t, f.t, 0.01) << "event " << k;
+    const bool withinNoise = e.missed <= 0.01 * std::abs(e.dE) + 1e-6 * e.E;
+    EXPECT_TRUE(withinNoise || f.missed <= 0.5 * e.missed)
+        << "t = " << e.t << " s: unbooked " << e.missed << " J at dt, " << f.missed << " J at dt/2; event " << e.dE
+        << " J";
+    worst = std::max(worst, e.missed / e.E);
+    std::printf("[table] retrieval event at %.4f s: change %.4g J, unbooked %.3g J at dt, %.3g J at dt/2\n", e.t, e.dE,
+                e.missed, f.missed);
+  }
   std::printf(
       "[table] retrieval to 5.8 s, remeshRatio 2.5: %ld events, transfer energy %.4g J, balance %.4g J, "
       "largest unbooked change at an event %.2e of the energy\n",
-      r.counters.topologyEvents, r.counters.transferEnergy, bal.back(), worst);
+      r.counters.topologyEvents, r.counters.transferEnergy, r.sensors.column("energy.balance").back(), worst);
 }
 
 // Until 5.8 s the tip moves as in the run without re-referencing, to within that run's
@@ -246,42 +273,41 @@ TEST(Deployment, QuasiStaticDeploymentMatchesClampedCantileverStatics) {
 }
 
 // The guide carries the beam's weight, 200 N/m over 6 m, while it is pushed out of the
-// sleeve (the shipped demo to 2 s, two topology events). Each event's restart starts the
-// trapezoidal rule's parasitic modes in the multipliers (docs/theory.md (T-33a)): raw,
-// the normal force is 6.2e5 N off the weight by 2 s, alternating from step to step. Filtered, it stays within
-// 63 N of the weight (measured: the dynamics of the push's ramps and of the overhang),
-// except in the four rows after each event, which are written raw.
+// sleeve (the shipped demo to 2 s, two topology events). The transfer of an event leaves
+// the nodes in the sleeve off its line by up to 1.9e-8 m (the strain-conserving rebuild
+// (T-61) integrates chords with the old shear and rotation). A restart from there would
+// start the trapezoidal rule's parasitic modes in the multipliers (T-33a): the first step
+// pulls the nodes back, and the raw normal force goes 6.2e5 N off the weight by 2 s. The
+// restart first moves the positions onto the constraints (T-34a); then the force stays
+// within 45 N of the weight raw and 63 N filtered (measured: the dynamics of the push's
+// ramps and of the overhang) in every row, the rows after the events included.
 TEST(Deployment, TheGuideCarriesTheWeightThroughEveryEvent) {
-  const auto run = [](const std::string& reactions) {
+  const auto run = [](bool filtered, bool project) {
     Scene sc = test::loadModel("models/demos/spaghetti_deploy.xml", {{"tEnd", "2"}});
-    sc.model.output().filterReactions = reactions == "filtered";
+    sc.model.output().filterReactions = filtered;
+    auto& dynamic = dynamic_cast<DynamicAnalysis&>(*sc.model.analyses().back());
+    dynamic.options().projectPositions = project;
     sc.model.addSensor<ReactionSensor>("guide", *sc.model.find("guide"), std::vector<std::string>{"normal_force"});
     RunResult r = sc.model.run();
     EXPECT_TRUE(r.ok()) << r.reason;
     return r;
   };
-  const RunResult filtered = run("filtered"), raw = run("raw");
+  const auto worstOffTheWeight = [](const RunResult& r) {
+    double worst = 0;
+    for (double f : r.sensors.column("guide.normal_force")) worst = std::max(worst, std::abs(f + 1200.0));
+    return worst;
+  };
+  const RunResult filtered = run(true, true), raw = run(false, true), unprojected = run(false, false);
   ASSERT_GE(filtered.counters.topologyEvents, 2);
-  const auto t = filtered.sensors.column("t"), f = filtered.sensors.column("guide.normal_force"),
-             fr = raw.sensors.column("guide.normal_force");
-  std::vector<double> events;
-  for (const std::string& line : filtered.counters.topologyLog) {
-    double te = 0;
-    if (line.find("elements per domain") != std::string::npos && std::sscanf(line.c_str(), "t = %lf", &te) == 1)
-      events.push_back(te);
-  }
-  double worst = 0, worstRaw = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    worstRaw = std::max(worstRaw, std::abs(fr[i] + 1200.0));
-    bool afterEvent = false;
-    for (double te : events) afterEvent = afterEvent || (t[i] > te + 1e-9 && t[i] < te + 4.5 * 5e-4);
-    if (!afterEvent) worst = std::max(worst, std::abs(f[i] + 1200.0));
-  }
+  EXPECT_GT(filtered.counters.projectedViolation, 0.0) << "the transfer must leave the sleeve's line for this test";
+  const double f = worstOffTheWeight(filtered), fr = worstOffTheWeight(raw), fu = worstOffTheWeight(unprojected);
   std::printf(
-      "[table] deployment demo to 2 s: guide normal force off the weight by at most %.3g N filtered, %.3g N raw\n",
-      worst, worstRaw);
-  EXPECT_LT(worst, 100.0);
-  EXPECT_GT(worstRaw, 1e5) << "the raw multipliers must ring for this to test the filter";
+      "[table] deployment demo to 2 s: guide normal force off the weight by at most %.3g N filtered, %.3g N raw, "
+      "%.3g N raw without the projection; largest violation projected %.3g m\n",
+      f, fr, fu, filtered.counters.projectedViolation);
+  EXPECT_LT(f, 100.0);
+  EXPECT_LT(fr, 100.0);
+  EXPECT_GT(fu, 1e5) << "without the projection the restarts start the modes";
 }
 
 // A straight beam sliding freely through the guide at speed v, nothing doing work: births,

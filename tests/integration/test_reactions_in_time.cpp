@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solvers/analysis.h"
 #include "tests/support/model_run.h"
 #include "tests/support/scene_fixture.h"
 
@@ -112,6 +113,46 @@ TEST_F(CrankSpunUpToAConstantRate, GeneralizedAlphaIsFilteredOnlyWithoutDamping)
   EXPECT_GT(errors(run(5e-3, alpha1, "raw"), T + 0.025, 1.5).force, 1.0);
   const RunResult damped = run(5e-3, alpha09), dampedRaw = run(5e-3, alpha09, "raw");
   EXPECT_EQ(damped.sensors.column("pivot.lambda_y"), dampedRaw.sensors.column("pivot.lambda_y"));
+}
+
+// A start whose positions violate a constraint (docs/theory.md (T-34a)): the crank is
+// placed δ = 5e-10 m off its pivot (a joint refuses more than 1e-9 m at the start) and
+// spun up at α with no jump. Projected at the start, the raw pivot force follows the
+// exact m·a_cm as a consistent start does (the same crank placed on its pivot). Left to
+// the first step, the pull back by δ starts the modes, (−1)ⁿ of order 4mδ/h² = 4e-3 N at
+// h = 1e-3 s and n(−1)ⁿ growing from it: measured 3.6 N by 0.45 s, against the scheme's
+// own 1e-5 N.
+TEST_F(CrankSpunUpToAConstantRate, AStartOffThePivotIsProjectedOntoIt) {
+  const auto runFrom = [](const std::string& x, bool project) {
+    const std::string xml = R"xml(
+<scene name="crank_off_pivot">
+  <rigidBody name="b" m="2" J="0.1" position=")xml" +
+                            x + R"xml( 0"/>
+  <joint name="pivot" type="revolute" point1="0 0" body2="b" point2="-0.3 0"/>
+  <prescribe name="spin" body="b" coordinate="phi" value="2*t^2" velocity="4*t" acceleration="4"/>
+  <sensor name="pivot" constraint="pivot"/>
+  <sensor name="spin" constraint="spin"/>
+  <dynamic integrator="trapezoidal" dt="1e-3" tEnd="0.45"/>
+  <output vtk="0" reactions="raw"/>
+</scene>)xml";
+    Scene sc = test::sceneFromText(xml);
+    dynamic_cast<DynamicAnalysis&>(*sc.model.analyses().back()).options().projectPositions = project;
+    RunResult r = sc.model.run();
+    EXPECT_TRUE(r.ok()) << r.reason;
+    return r;
+  };
+  const RunResult onPivot = runFrom("0.3", true), projected = runFrom("0.3000000005", true),
+                  unprojected = runFrom("0.3000000005", false);
+  const double eOn = errors(onPivot, 0.0, 0.45).force, eProjected = errors(projected, 0.0, 0.45).force,
+               eUnprojected = errors(unprojected, 0.0, 0.45).force;
+  std::printf(
+      "[table] crank started 5e-10 m off its pivot, raw pivot force error: %.3g N projected, %.3g N not (on the "
+      "pivot: %.3g N); violation removed %.3g m\n",
+      eProjected, eUnprojected, eOn, projected.counters.projectedViolation);
+  EXPECT_NEAR(projected.counters.projectedViolation, 5e-10, 1e-15);
+  EXPECT_EQ(onPivot.counters.projectedViolation, 0.0);
+  EXPECT_LT(eProjected, 1.1 * eOn);
+  EXPECT_GT(eUnprojected, 30 * eOn);
 }
 
 }  // namespace
