@@ -118,10 +118,13 @@ BENCHMARK(BM_SpaghettiTimePerStep)
 
 // Cost of one topology event (docs/theory.md §T-14) on the static spaghetti of n
 // elements: the re-referencing itself (transfer, renumbering, binding, the new pattern)
-// and the integrator's restart (consistent accelerations: one saddle-point
-// factorization), each timed; compare with `step_ms`, the cost of one step.
+// and the integrator's restart (the projection of the positions onto the constraints
+// (T-34a) when the second argument is 1, then consistent accelerations: one saddle-point
+// factorization each), each timed; compare with `step_ms`, the cost of one step.
 void BM_RereferencingEvent(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
+  const bool project = st.range(1) != 0;
+  double violation = 0;
   for (auto _ : st) {
     Scene sc = load("models/paper/sliding_spaghetti.xml",
                     {{"n_in", std::to_string(n / 2)}, {"n_out", std::to_string(n - n / 2)}});
@@ -142,9 +145,12 @@ void BM_RereferencingEvent(benchmark::State& st) {
     const auto t1 = std::chrono::steady_clock::now();
     sys.adaptTopology(s);
     const auto t2 = std::chrono::steady_clock::now();
-    TimeIntegrator ti(sys, dyn.options());
+    IntegratorOptions o = dyn.options();
+    o.projectPositions = project;
+    TimeIntegrator ti(sys, o);
     ti.initialize(s);
     const auto t3 = std::chrono::steady_clock::now();
+    violation = ti.lastProjection().violation;
     const double adapt = std::chrono::duration<double>(t2 - t1).count();
     const double restart = std::chrono::duration<double>(t3 - t2).count();
     st.SetIterationTime(adapt + restart);
@@ -154,11 +160,10 @@ void BM_RereferencingEvent(benchmark::State& st) {
     st.counters["event_in_steps"] = (adapt + restart) / step;
   }
   st.counters["elements"] = n;
+  st.counters["projected_m"] = violation;
 }
 BENCHMARK(BM_RereferencingEvent)
-    ->Arg(600)
-    ->Arg(6000)
-    ->Arg(60000)
+    ->ArgsProduct({{600, 6000, 60000}, {0, 1}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

@@ -51,9 +51,10 @@ for b in r["benchmarks"]:
           f"{b['real_time']:.1f} ms | {int(b['steps'])} | {b['newton_per_step']:.2f} | {int(b['jacobians'])} | {b['us_per_step']:.1f} |")
 ev = [b for b in r["benchmarks"] if "adapt_ms" in b]
 if ev:
-    print("\n| topology event | elements | adapt | restart | one step | event in steps |\n|---|---|---|---|---|---|")
+    print("\n| topology event | elements | restart projects (T-34a) | violation removed | adapt | restart | one step | event in steps |\n|---|---|---|---|---|---|---|---|")
     for b in ev:
-        print(f"| {b['name'].split('/')[0]} | {int(b['elements'])} | {b['adapt_ms']:.1f} ms | {b['restart_ms']:.1f} ms | "
+        proj = "yes" if b["name"].split("/")[2] == "1" else "no"
+        print(f"| {b['name'].split('/')[0]} | {int(b['elements'])} | {proj} | {b['projected_m']:.2g} m | {b['adapt_ms']:.1f} ms | {b['restart_ms']:.1f} ms | "
               f"{b['step_ms']:.2f} ms | {b['event_in_steps']:.1f} |")
 sp = [b for b in r["benchmarks"] if b["name"].startswith("BM_SpaghettiTimePerStep")]
 if len(sp) >= 2:
