@@ -106,21 +106,30 @@ ConstraintProjection projectPositionsOntoConstraints(System& sys, State& s, Line
   p.violation = c0;
   p.where = d.label(nf + i0);
   // (T-34a): a simplified Newton iteration on C(Q) = 0 with the metric K + c M, at most
-  // four corrections, until C no longer halves (its round-off floor) or vanishes.
+  // four corrections, until C no longer halves (its round-off floor) or vanishes. A
+  // correction that leaves C larger than it found it (a constraint too nonlinear over the
+  // violation) is taken back; the first step then pulls the rest back as before.
   auto lin = factorSaddlePointMatrix(sys, s, kind, "projection onto the constraints", 1.0, massCoefficient);
   Eigen::VectorXd x(d.nUnknowns());
+  const Eigen::VectorXd start = s.z.head(nf);
   double prev = c0;
   for (int pass = 0; pass < 4; ++pass) {
     x.head(nf).setZero();
     x.tail(nm) = -c;
     lin->solve(x.data());
     if (!x.allFinite()) throw NumericalError("projection onto the constraints: the correction is not finite", s.t);
-    for (int i = 0; i < nf; ++i) s.z[i] += x[i];
-    p.correction = std::max(p.correction, x.head(nf).cwiseAbs().maxCoeff());
+    const Eigen::VectorXd before = s.z.head(nf);
+    s.z.head(nf) += x.head(nf);
     const double now = violation(c).first;
+    if (now > prev) {
+      s.z.head(nf) = before;
+      sys.applyDriven(s);
+      break;
+    }
     if (now == 0.0 || now > 0.5 * prev) break;
     prev = now;
   }
+  p.correction = (s.z.head(nf) - start).lpNorm<Eigen::Infinity>();
   return p;
 }
 
