@@ -61,11 +61,11 @@ std::string statusJson(const std::string& status, const std::string& reason, dou
     body << buf;
   }
   // Topology events (docs/theory.md §T-14): how many, their energy change, and what each did.
-  // and the largest constraint violation a (re)start moved the positions off (T-34a).
+  // and the largest constraint violations a (re)start moved the positions and velocities off.
   std::snprintf(buf, sizeof buf,
                 "  \"topologyEvents\": %ld,\n  \"transferEnergy\": %.12g,\n  \"projectedViolation\": %.6g,\n"
-                "  \"topologyLog\": [",
-                c.topologyEvents, c.transferEnergy, c.projectedViolation);
+                "  \"projectedRateViolation\": %.6g,\n  \"topologyLog\": [",
+                c.topologyEvents, c.transferEnergy, c.projectedViolation, c.projectedRateViolation);
   body << buf;
   for (std::size_t i = 0; i < c.topologyLog.size(); ++i)
     body << (i ? "," : "") << "\n    " << jsonString(c.topologyLog[i]);

@@ -146,7 +146,7 @@ void BM_RereferencingEvent(benchmark::State& st) {
     sys.adaptTopology(s);
     const auto t2 = std::chrono::steady_clock::now();
     IntegratorOptions o = dyn.options();
-    o.projectPositions = project;
+    o.projectOntoConstraints = project;
     TimeIntegrator ti(sys, o);
     ti.initialize(s);
     const auto t3 = std::chrono::steady_clock::now();

@@ -146,7 +146,7 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
     ti.setSubstepObserver([&](const State& x) { out.substep(x); });
     CounterRecord<TimeIntegrator> record(ti, rc.counters);
     ti.initialize(s);
-    logProjection(ti.lastProjection(), s.t, rc.counters);
+    logProjection(ti.lastProjection(), ti.lastVelocityProjection(), s.t, rc.counters);
     // The event's energy change includes the rates the restart makes consistent, and the
     // energy account restarts from that state (its work increments use the residual,
     // which holds the multipliers and accelerations).
@@ -168,15 +168,21 @@ bool DynamicAnalysis::run(System& sys, State& s, Output& out, RunControl& rc) {
   }
 }
 
-void DynamicAnalysis::logProjection(const ConstraintProjection& p, double t, RunCounters& c) {
-  if (p.violation == 0.0) return;
-  c.projectedViolation = std::max(c.projectedViolation, p.violation);
-  char line[320];
-  std::snprintf(line, sizeof line,
-                "t = %.9g s: positions moved onto the constraints by at most %.3g (violated by %.3g at %s; "
-                "docs/theory.md (T-34a))",
-                t, p.correction, p.violation, p.where.c_str());
-  if (c.topologyLog.size() < 1000) c.topologyLog.push_back(line);
+void DynamicAnalysis::logProjection(const ConstraintProjection& positions, const ConstraintProjection& velocities,
+                                    double t, RunCounters& c) {
+  c.projectedViolation = std::max(c.projectedViolation, positions.violation);
+  c.projectedRateViolation = std::max(c.projectedRateViolation, velocities.violation);
+  const auto log = [&](const ConstraintProjection& p, const char* what, const char* eq) {
+    if (p.violation == 0.0) return;
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "t = %.9g s: %s moved onto the constraints by at most %.3g (violated by %.3g at %s; "
+                  "docs/theory.md %s)",
+                  t, what, p.correction, p.violation, p.where.c_str(), eq);
+    if (c.topologyLog.size() < 1000) c.topologyLog.push_back(line);
+  };
+  log(positions, "positions", "(T-34a)");
+  log(velocities, "velocities", "(T-34b)");
 }
 
 void DynamicAnalysis::topologyEvent(System& sys, State& s, RunCounters& c) {

@@ -31,6 +31,8 @@ struct RunCounters {
   /// Largest constraint violation removed from the positions at a start or a restart
   /// (T-34a), in the constraint rows' unit (a length for position rows); logged in topologyLog.
   double projectedViolation = 0;
+  /// The same for the velocities (T-34b) [the rows' unit per second].
+  double projectedRateViolation = 0;
   double solverSeconds = 0;               ///< [s] wall time in the solvers, output excluded
   std::vector<PathEvent> criticalPoints;  ///< limit and bifurcation points met by path following
   std::string pathStop;                   ///< what ended a path-following analysis
@@ -97,8 +99,9 @@ class DynamicAnalysis final : public Analysis {
  private:
   // Performs a topology event at s and logs it.
   static void topologyEvent(System& sys, State& s, RunCounters& c);
-  /// Logs what a (re)start's projection onto the constraints (T-34a) moved.
-  static void logProjection(const ConstraintProjection& p, double t, RunCounters& c);
+  /// Logs what a (re)start's projections onto the constraints (T-34a), (T-34b) moved.
+  static void logProjection(const ConstraintProjection& positions, const ConstraintProjection& velocities, double t,
+                            RunCounters& c);
   IntegratorOptions opt_;
   double tEnd_;
 };

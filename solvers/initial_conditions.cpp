@@ -133,6 +133,38 @@ ConstraintProjection projectPositionsOntoConstraints(System& sys, State& s, Line
   return p;
 }
 
+ConstraintProjection projectVelocitiesOntoConstraints(System& sys, State& s, LinearSolverKind kind) {
+  const DofMap& d = sys.dofs();
+  const int nf = d.nFree(), nm = d.nMult();
+  ConstraintProjection p;
+  if (nm == 0) return p;
+  const double tau = 1e-6 * std::max(1.0, std::abs(s.t));
+  auto cdot = [&]() {
+    return Eigen::VectorXd((constraintsAlong(sys, s, tau, false) - constraintsAlong(sys, s, -tau, false)) / (2 * tau));
+  };
+  Eigen::VectorXd c = cdot();
+  int i0 = 0;
+  const double c0 = c.cwiseAbs().maxCoeff(&i0);
+  // Below the central difference's round-off, 64ε max(1, ‖Q‖∞)/τ, Ċ is not resolved.
+  const double floor =
+      64 * std::numeric_limits<double>::epsilon() * std::max(1.0, s.z.head(nf).lpNorm<Eigen::Infinity>()) / tau;
+  if (c0 <= floor) return p;
+  p.violation = c0;
+  p.where = d.label(nf + i0);
+  // (T-34b): Ċ is linear in Q̇, so one correction with the matrix of (T-34) suffices.
+  auto lin = factorSaddlePointMatrix(sys, s, kind, "projection of the velocities onto the constraints");
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(d.nUnknowns());
+  x.tail(nm) = -c;
+  lin->solve(x.data());
+  if (!x.allFinite())
+    throw NumericalError("projection of the velocities onto the constraints: the correction is not finite", s.t);
+  const Eigen::VectorXd before = s.zd.head(nf);
+  s.zd.head(nf) += x.head(nf);
+  if (cdot().cwiseAbs().maxCoeff() > c0) s.zd.head(nf) = before;  // not linear after all: left to the first step
+  p.correction = (s.zd.head(nf) - before).lpNorm<Eigen::Infinity>();
+  return p;
+}
+
 void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind) {
   const DofMap& d = sys.dofs();
   const int nf = d.nFree(), nu = d.nUnknowns();

@@ -138,10 +138,11 @@ const IntegratorStats& TimeIntegrator::stats() const {
 
 void TimeIntegrator::initialize(State& s) {
   sys_.applyDriven(s);
-  projection_ = opt_.projectPositions
-                    ? projectPositionsOntoConstraints(sys_, s, opt_.linear, 1.0 / (beta_ * opt_.dt * opt_.dt))
-                    : ConstraintProjection{};
+  projection_ = velocityProjection_ = ConstraintProjection{};
+  if (opt_.projectOntoConstraints)
+    projection_ = projectPositionsOntoConstraints(sys_, s, opt_.linear, 1.0 / (beta_ * opt_.dt * opt_.dt));
   makeVelocitiesConsistent(sys_, s);
+  if (opt_.projectOntoConstraints) velocityProjection_ = projectVelocitiesOntoConstraints(sys_, s, opt_.linear);
   solveInitialAccelerations(sys_, s, opt_.linear);
   acc_ = s.zdd.head(sys_.dofs().nFree());
   predictorWeight_ = -1.0;  // (T-56): the start-up acceleration is not extrapolated

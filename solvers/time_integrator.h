@@ -38,14 +38,16 @@ struct IntegratorOptions {
   int maxHalvings = 0;  ///< step halvings allowed after a Newton failure
   NewtonOptions newton;
   LinearSolverKind linear = LinearSolverKind::Auto;
-  /// Whether initialize() first moves the positions onto the constraints (T-34a). Off
-  /// only to show what a start that violates them does (tests).
-  bool projectPositions = true;
+  /// Whether initialize() first moves the positions and then the velocities onto the
+  /// constraints (T-34a), (T-34b). Off only to show what a start that violates them does
+  /// (tests).
+  bool projectOntoConstraints = true;
 };
 
-/// What projectPositionsOntoConstraints removed: the largest |C_i| before it, in the
-/// constraint row's unit (a length for position rows), the row's label, and the largest
-/// change of a free coordinate.
+/// What a projection onto the constraints removed: the largest |C_i| (positions) or
+/// |Ċ_i| (velocities) before it, in the constraint row's unit (a length, or a length per
+/// second, for position rows), the row's label, and the largest change of a free
+/// coordinate (or of its rate).
 struct ConstraintProjection {
   double violation = 0, correction = 0;
   std::string where;
@@ -65,8 +67,9 @@ class TimeIntegrator {
   /// model (free domain boundaries) from the velocity constraints, then accelerations and multipliers from the
   /// saddle-point system (docs/theory.md §T-8.3). Throws NumericalError.
   void initialize(State& s);
-  /// What the last initialize() removed from the positions.
+  /// What the last initialize() removed from the positions and from the velocities.
   const ConstraintProjection& lastProjection() const { return projection_; }
+  const ConstraintProjection& lastVelocityProjection() const { return velocityProjection_; }
   /// Advances s by one nominal step (with halvings if allowed). Throws NumericalError.
   void step(State& s);
   /// The same with step h (the last step of a run that is not a whole number of dt).
@@ -109,7 +112,7 @@ class TimeIntegrator {
   mutable IntegratorStats stats_;
   double hCurrent_ = 0;
   std::function<void(const State&)> substep_;
-  ConstraintProjection projection_;
+  ConstraintProjection projection_, velocityProjection_;
 };
 
 /// Consistent initial conditions on their own (used by TimeIntegrator::initialize).
@@ -118,6 +121,11 @@ class TimeIntegrator {
 /// inertia); nothing when C vanishes exactly. Throws NumericalError.
 ConstraintProjection projectPositionsOntoConstraints(System& sys, State& s, LinearSolverKind kind,
                                                      double massCoefficient);
+/// Moves the rates of the free coordinates onto Ċ = C_Q Q̇ + C_t = 0 by the smallest
+/// change in the kinetic energy's metric M (docs/theory.md (T-34b): the impulse of the
+/// constraints that an inelastic arrest of the forbidden motion would give); nothing below
+/// the round-off of Ċ's central difference. Throws NumericalError.
+ConstraintProjection projectVelocitiesOntoConstraints(System& sys, State& s, LinearSolverKind kind);
 void makeVelocitiesConsistent(System& sys, State& s);
 /// Solves for q̈ (free coordinates) and λ at s; returns the pseudo-acceleration vector.
 void solveInitialAccelerations(System& sys, State& s, LinearSolverKind kind);

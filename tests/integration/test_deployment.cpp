@@ -286,7 +286,7 @@ TEST(Deployment, TheGuideCarriesTheWeightThroughEveryEvent) {
     Scene sc = test::loadModel("models/demos/spaghetti_deploy.xml", {{"tEnd", "2"}});
     sc.model.output().filterReactions = filtered;
     auto& dynamic = dynamic_cast<DynamicAnalysis&>(*sc.model.analyses().back());
-    dynamic.options().projectPositions = project;
+    dynamic.options().projectOntoConstraints = project;
     sc.model.addSensor<ReactionSensor>("guide", *sc.model.find("guide"), std::vector<std::string>{"normal_force"});
     RunResult r = sc.model.run();
     EXPECT_TRUE(r.ok()) << r.reason;

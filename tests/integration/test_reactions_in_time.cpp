@@ -1,6 +1,8 @@
 // Constraint forces of dynamic runs (docs/theory.md (T-33a)): after a jump in a prescribed
 // acceleration the trapezoidal rule's multipliers ring without bound, and the reported
-// reactions, filtered in time, follow the exact ones to second order.
+// reactions, filtered in time, follow the exact ones to second order. A start whose
+// positions or rates violate a constraint would start the same modes; it is projected
+// onto the constraints first ((T-34a), (T-34b)).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +15,16 @@
 
 namespace slidebeam {
 namespace {
+
+// Runs the scene `xml` with the start's projections onto the constraints (T-34a), (T-34b)
+// on or off.
+RunResult runProjectedOrNot(const std::string& xml, bool project) {
+  Scene sc = test::sceneFromText(xml);
+  dynamic_cast<DynamicAnalysis&>(*sc.model.analyses().back()).options().projectOntoConstraints = project;
+  RunResult r = sc.model.run();
+  EXPECT_TRUE(r.ok()) << r.reason;
+  return r;
+}
 
 // A rigid crank (mass m, centre of mass at distance d from a revolute pivot at the origin)
 // spun up at a constant angular acceleration α until T, then turning at αT: at T the
@@ -135,11 +147,7 @@ TEST_F(CrankSpunUpToAConstantRate, AStartOffThePivotIsProjectedOntoIt) {
   <dynamic integrator="trapezoidal" dt="1e-3" tEnd="0.45"/>
   <output vtk="0" reactions="raw"/>
 </scene>)xml";
-    Scene sc = test::sceneFromText(xml);
-    dynamic_cast<DynamicAnalysis&>(*sc.model.analyses().back()).options().projectPositions = project;
-    RunResult r = sc.model.run();
-    EXPECT_TRUE(r.ok()) << r.reason;
-    return r;
+    return runProjectedOrNot(xml, project);
   };
   const RunResult onPivot = runFrom("0.3", true), projected = runFrom("0.3000000005", true),
                   unprojected = runFrom("0.3000000005", false);
@@ -153,6 +161,56 @@ TEST_F(CrankSpunUpToAConstantRate, AStartOffThePivotIsProjectedOntoIt) {
   EXPECT_EQ(onPivot.counters.projectedViolation, 0.0);
   EXPECT_LT(eProjected, 1.1 * eOn);
   EXPECT_GT(eUnprojected, 30 * eOn);
+}
+
+// A start whose rates violate a constraint (docs/theory.md (T-34b)): a body on a revolute
+// pivot given ω = 2 rad/s and no velocity, where the pivot demands v = ω d. The start
+// takes the rates onto the constraint by the kinetic-energy metric, the impulse of an
+// inelastic arrest: angular momentum about the pivot is kept, ω' = J ω/(J + m d²). The
+// run is then the run started consistently at ω', v = ω' d (equal to round-off). Left to
+// the first step, the velocity error 0.6 m/s starts the modes: the raw pivot force is
+// thousands of newtons off by 0.2 s, against 0.306 N.
+TEST(ConsistentStart, RatesThatViolateAJointAreProjectedAsAnImpulse) {
+  constexpr double m = 2, J = 0.1, d = 0.3, w = 2, w1 = J * w / (J + m * d * d);
+  const auto run = [](const std::string& rates, bool project) {
+    const std::string xml = R"xml(
+<scene name="spun_body">
+  <rigidBody name="b" m="2" J="0.1" position="0.3 0" )xml" +
+                            rates + R"xml(/>
+  <joint name="pivot" type="revolute" point1="0 0" body2="b" point2="-0.3 0"/>
+  <sensor name="pivot" constraint="pivot"/>
+  <sensor name="b" body="b" fields="x y phi"/>
+  <dynamic integrator="trapezoidal" dt="1e-3" tEnd="0.2"/>
+  <output vtk="0" reactions="raw"/>
+</scene>)xml";
+    return runProjectedOrNot(xml, project);
+  };
+  const RunResult projected = run("omega=\"2\"", true), unprojected = run("omega=\"2\"", false),
+                  consistent =
+                      run("omega=\"" + test::formatNumber(w1) + "\" velocity=\"0 " + test::formatNumber(w1 * d) + "\"",
+                          true);
+  EXPECT_NEAR(projected.counters.projectedRateViolation, w * d, 1e-6);
+  EXPECT_EQ(consistent.counters.projectedRateViolation, 0.0);
+  // States to round-off; the raw pivot forces to 1e-4 N: even the consistent run's raw
+  // multipliers carry modes that Newton's accepted errors start (0.1 N by 0.2 s here), and
+  // their realization follows the round-off (1e-5 N apart for states 1e-12 apart).
+  double offState = 0, offForce = 0, offUnprojected = 0;
+  for (const std::string& col : {"b.x", "b.y", "b.phi", "pivot.lambda_x", "pivot.lambda_y"}) {
+    const bool force = col.rfind("pivot", 0) == 0;
+    const auto a = projected.sensors.column(col), b = consistent.sensors.column(col),
+               c = unprojected.sensors.column(col);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      (force ? offForce : offState) = std::max(force ? offForce : offState, std::abs(a[i] - b[i]));
+      if (force) offUnprojected = std::max(offUnprojected, std::abs(c[i] - b[i]));
+    }
+  }
+  std::printf(
+      "[table] body spun at 2 rad/s on a pivot with no velocity: projected run within %.2g m, rad and %.2g N of the "
+      "consistent start at %.6f rad/s; raw pivot force %.3g N off without the projection\n",
+      offState, offForce, w1, offUnprojected);
+  EXPECT_LT(offState, 1e-10);
+  EXPECT_LT(offForce, 1e-4);
+  EXPECT_GT(offUnprojected, 1e3);
 }
 
 }  // namespace
