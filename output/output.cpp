@@ -183,8 +183,9 @@ void Output::pathIncrement(const State& s, int k) {
 
 void Output::topologyEvent(const State& s, double dE) {
   if (needEnergy_) energy_.event(sys_, s, dE);
-  // The restart (§T-14.5) sets rates and accelerations anew: it ends the modes of the
-  // states before and starts new ones, so the history starts again at it.
+  // The restart (§T-14.5) sets rates and accelerations anew from a state projected onto
+  // the constraints (T-34a), (T-34b): it ends the modes of the states before, so the
+  // history starts again at it.
   if (filterOn_) {
     filter_.clear();
     recordReactions(s, nullptr);

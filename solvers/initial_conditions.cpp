@@ -27,6 +27,21 @@ Eigen::VectorXd constraintsAlong(System& sys, const State& s, double tau, bool w
   return r.segment(d.nFree(), d.nMult());
 }
 
+// The step of the central differences of Ċ [s].
+double rateStep(const State& s) { return 1e-6 * std::max(1.0, std::abs(s.t)); }
+
+// Ċ = C_Q Q̇ + C_t at s, by a central difference of the constraint rows along the rates.
+Eigen::VectorXd constraintRates(System& sys, const State& s) {
+  const double tau = rateStep(s);
+  return (constraintsAlong(sys, s, tau, false) - constraintsAlong(sys, s, -tau, false)) / (2 * tau);
+}
+
+// The round-off of constraint rows at s, 64ε max(1, ‖Q‖∞) over the free coordinates: a
+// violation below it is left alone (and not reported).
+double roundOffOfConstraints(const State& s, int nFree) {
+  return 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, s.z.head(nFree).lpNorm<Eigen::Infinity>());
+}
+
 // [A C_Qᵀ; C_Q 0] at s, factored, with A = stiffness ∂r/∂q + mass ∂r/∂q̈ in the
 // coordinate block (the mass matrix of (T-34) for 0 and 1, the metric of (T-34a) for 1
 // and 1/(βh²)) and C_Q and the λ columns from ∂r/∂z.
@@ -64,10 +79,6 @@ void makeVelocitiesConsistent(System& sys, State& s) {
   const DofMap& d = sys.dofs();
   const std::vector<int> P = d.rateFromConstraints();
   if (P.empty() || d.nMult() == 0) return;
-  const double tau = 1e-6 * std::max(1.0, std::abs(s.t));
-  auto cdot = [&]() {
-    return Eigen::VectorXd((constraintsAlong(sys, s, tau, false) - constraintsAlong(sys, s, -tau, false)) / (2 * tau));
-  };
   // C_Q restricted to the multiplier rows and the P columns.
   sys.jacobian(s.eval(), {1.0, 0.0, 0.0});
   const CscMatrix& J = sys.matrix();
@@ -77,7 +88,7 @@ void makeVelocitiesConsistent(System& sys, State& s) {
       const int i = J.rowIdx[k];
       if (d.isMultiplierIndex(i)) A(i - d.nFree(), static_cast<int>(c)) = J.values[k];
     }
-  const Eigen::VectorXd b = cdot();
+  const Eigen::VectorXd b = constraintRates(sys, s);
   const Eigen::VectorXd delta = A.colPivHouseholderQr().solve(-b);
   for (std::size_t c = 0; c < P.size(); ++c) s.zd[P[c]] += delta[static_cast<int>(c)];
 }
@@ -99,10 +110,7 @@ ConstraintProjection projectPositionsOntoConstraints(System& sys, State& s, Line
   };
   Eigen::VectorXd c;
   const auto [c0, i0] = violation(c);
-  // A violation at the round-off of the coordinates is left alone (and not reported).
-  const double floor =
-      64 * std::numeric_limits<double>::epsilon() * std::max(1.0, s.z.head(nf).lpNorm<Eigen::Infinity>());
-  if (c0 <= floor) return p;
+  if (c0 <= roundOffOfConstraints(s, nf)) return p;
   p.violation = c0;
   p.where = d.label(nf + i0);
   // (T-34a): a simplified Newton iteration on C(Q) = 0 with the metric K + c M, at most
@@ -138,17 +146,11 @@ ConstraintProjection projectVelocitiesOntoConstraints(System& sys, State& s, Lin
   const int nf = d.nFree(), nm = d.nMult();
   ConstraintProjection p;
   if (nm == 0) return p;
-  const double tau = 1e-6 * std::max(1.0, std::abs(s.t));
-  auto cdot = [&]() {
-    return Eigen::VectorXd((constraintsAlong(sys, s, tau, false) - constraintsAlong(sys, s, -tau, false)) / (2 * tau));
-  };
-  Eigen::VectorXd c = cdot();
+  const Eigen::VectorXd c = constraintRates(sys, s);
   int i0 = 0;
   const double c0 = c.cwiseAbs().maxCoeff(&i0);
-  // Below the central difference's round-off, 64ε max(1, ‖Q‖∞)/τ, Ċ is not resolved.
-  const double floor =
-      64 * std::numeric_limits<double>::epsilon() * std::max(1.0, s.z.head(nf).lpNorm<Eigen::Infinity>()) / tau;
-  if (c0 <= floor) return p;
+  // Below the central difference's round-off, that of C over its step, Ċ is not resolved.
+  if (c0 <= roundOffOfConstraints(s, nf) / rateStep(s)) return p;
   p.violation = c0;
   p.where = d.label(nf + i0);
   // (T-34b): Ċ is linear in Q̇, so one correction with the matrix of (T-34) suffices.
@@ -160,7 +162,8 @@ ConstraintProjection projectVelocitiesOntoConstraints(System& sys, State& s, Lin
     throw NumericalError("projection of the velocities onto the constraints: the correction is not finite", s.t);
   const Eigen::VectorXd before = s.zd.head(nf);
   s.zd.head(nf) += x.head(nf);
-  if (cdot().cwiseAbs().maxCoeff() > c0) s.zd.head(nf) = before;  // not linear after all: left to the first step
+  if (constraintRates(sys, s).cwiseAbs().maxCoeff() > c0)
+    s.zd.head(nf) = before;  // not linear after all: left to the first step
   p.correction = (s.zd.head(nf) - before).lpNorm<Eigen::Infinity>();
   return p;
 }
