@@ -2,7 +2,7 @@
 # element types: they see a System).
 slidebeam_layer(solvers
   SOURCES analysis.cpp block_tridiagonal_lu.cpp bordered_band_solver.cpp eigen_analysis.cpp eigen_solver.cpp initial_conditions.cpp linearization.cpp newton.cpp path_following.cpp sparse_direct_solvers.cpp static_solver.cpp
-          time_integrator.cpp
+          step_predictor.cpp time_integrator.cpp
   PUBLIC slidebeam_output
   PRIVATE SuiteSparse::solvers)
 # Spectra (libspectra-dev, header-only): the Arnoldi iteration of the eigen analysis,

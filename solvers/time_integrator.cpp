@@ -53,7 +53,6 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
     p_ = z + h * zd + (h * h * (0.5 - beta)) * a;
     bv_ = zd + (h * (1.0 - gamma)) * a;
     bq_ = (am * a - af * zdd) * (1.0 / (1.0 - af));
-    guessA_ = &a0;
   }
   int size() const override { return nu_; }
   int numCoordinates() const override { return nf_; }
@@ -66,21 +65,18 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
     x_.z.segment(nf_, nu_ - nf_) = scale_ * x.segment(nf_, nu_ - nf_);
   }
   /// Pseudo-accelerations a_{n+1} of the current iterate.
-  void pseudoAcceleration(Eigen::VectorXd& a) const { a.head(nf_) = ((x_.z.head(nf_).array() - p_) * ca_).matrix(); }
-  /// Predictor (T-56): a_{n+1} = c a_n, q = p + c h²β a_n, c ∈ [−1, 1]; multipliers held.
-  void initialGuess(double c, Eigen::VectorXd& x) const {
-    x.resize(nu_);
-    x.head(nf_) = (p_ + c * guessA_->head(nf_).array() / ca_).matrix();
-    for (int i = nf_; i < nu_; ++i) x[i] = x_.z[i] / scale_;
+  void pseudoAcceleration(Eigen::VectorXd& a) const {
+    a.resize(nf_);
+    a = ((x_.z.head(nf_).array() - p_) * ca_).matrix();
   }
-  /// The weight c of (T-56) for the next step: 1 (extrapolate a_n) when the least-squares
-  /// weight that would have predicted the converged coordinates x best, in the weights of
-  /// the increment norm (T-35), is ≥ 0, else −1 (a_n pointed the wrong way).
-  double bestPredictorWeight(const Eigen::VectorXd& x, const NewtonOptions& o) const {
-    // The weight's denominator Σ w²d² is positive: its sign is that of the numerator.
-    const auto w = toleratedError(o, x.head(nf_).array());
-    const double num = ((x.head(nf_).array() - p_) * guessA_->head(nf_).array() / (w * w)).sum();
-    return num >= 0 ? 1.0 : -1.0;
+  /// The multipliers of the current iterate, unscaled.
+  void multipliers(Eigen::VectorXd& lambda) const { lambda = x_.z.segment(nf_, nu_ - nf_); }
+  /// Newton's first iterate from the predictor's guess a^(0), λ^(0) (T-56):
+  /// q = p + h²β a^(0), the multipliers scaled as unknowns.
+  void initialGuess(const Eigen::VectorXd& a, const Eigen::VectorXd& lambda, Eigen::VectorXd& x) const {
+    x.resize(nu_);
+    x.head(nf_) = (p_ + a.array() / ca_).matrix();
+    x.tail(nu_ - nf_) = lambda / scale_;
   }
   void residual(const Eigen::VectorXd& x, Eigen::VectorXd& r) override {
     setState(x);
@@ -112,13 +108,12 @@ class TimeIntegrator::StepProblem final : public NonlinearProblem {
   State& x_;
   double scale_, ca_, cv_, cq_, kd_, km_;
   Eigen::ArrayXd &p_, &bv_, &bq_;
-  const Eigen::VectorXd* guessA_;
   Eigen::VectorXd& full_;
   CscMatrix& J_;  // the scaled iteration matrix, in the integrator's buffers (no allocation per step)
 };
 
 TimeIntegrator::TimeIntegrator(System& sys, IntegratorOptions opt)
-    : sys_(sys), opt_(opt), newton_(opt.newton, opt.linear) {
+    : sys_(sys), opt_(opt), predictor_(opt.predictorExtrapolations), newton_(opt.newton, opt.linear) {
   require(opt.dt > 0 && std::isfinite(opt.dt), "TimeIntegrator: dt must be positive");
   require(opt.maxHalvings >= 0, "TimeIntegrator: maxHalvings must be >= 0");
   if (opt.scheme == IntegratorOptions::Scheme::GeneralizedAlpha) {
@@ -144,8 +139,8 @@ void TimeIntegrator::initialize(State& s) {
   makeVelocitiesConsistent(sys_, s);
   if (opt_.projectOntoConstraints) velocityProjection_ = projectVelocitiesOntoConstraints(sys_, s, opt_.linear);
   solveInitialAccelerations(sys_, s, opt_.linear);
-  acc_ = s.zdd.head(sys_.dofs().nFree());
-  predictorWeight_ = -1.0;  // (T-56): the start-up acceleration is not extrapolated
+  const int nf = sys_.dofs().nFree();
+  predictor_.start(s.zdd.head(nf), s.z.segment(nf, sys_.nUnknowns() - nf));  // (T-56)
   sys_.checkState(s.eval());
 }
 
@@ -153,10 +148,12 @@ void TimeIntegrator::tryStep(State& s, double h) {
   if (h != hCurrent_) {
     newton_.invalidate();  // the iteration matrix depends on h
     hCurrent_ = h;
+    predictor_.forget();  // the past steps were of another size
   }
-  StepProblem p(sys_, s, acc_, h, am_, af_, beta_, gamma_, work_, buffers_);
+  StepProblem p(sys_, s, predictor_.acceleration(), h, am_, af_, beta_, gamma_, work_, buffers_);
   Eigen::VectorXd& x = guess_;
-  p.initialGuess(predictorWeight_, x);
+  predictor_.guess(buffers_.a, buffers_.lambda);
+  p.initialGuess(buffers_.a, buffers_.lambda, x);
   try {
     newton_.solve(p, x);
   } catch (const SingularMatrixError& e) {
@@ -175,13 +172,14 @@ void TimeIntegrator::tryStep(State& s, double h) {
     if (e.record().worstIndex >= 0) os << " at " << sys_.dofs().label(e.record().worstIndex);
     throw ConvergenceError(os.str(), e.record(), s.t + h);
   }
-  predictorWeight_ = p.bestPredictorWeight(x, opt_.newton);
   p.setState(x);
   State& n = p.state();
   if (!allFinite(n.z) || !allFinite(n.zd) || !allFinite(n.zdd)) {
     throw ConvergenceError("the state is not finite (NaN or Inf) at t = " + std::to_string(s.t + h), {}, s.t + h);
   }
-  p.pseudoAcceleration(acc_);
+  p.pseudoAcceleration(buffers_.a);
+  p.multipliers(buffers_.lambda);
+  predictor_.accept(buffers_.a, buffers_.lambda, x, opt_.newton);
   std::swap(s, n);
 }
 
@@ -198,7 +196,7 @@ void TimeIntegrator::advance(State& s, double h, int depth) {
                              e.time());
     }
   }
-  predictorWeight_ = -1.0;  // retry from the predictor that does not extrapolate a_n
+  predictor_.forget();  // retry from the predictor that does not extrapolate a_n
   ++stats_.halvings;
   advance(s, h / 2, depth + 1);
   // The first half's end is inside the nominal step: each such point is reported once

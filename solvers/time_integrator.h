@@ -8,9 +8,10 @@
 // γ = ½ is the trapezoidal rule (Newmark's average acceleration) of the paper.
 // Constraint rows and multipliers are scaled by 1/(βh²) for conditioning (Bottasso,
 // Bauchau & Cardona 2007); results are unchanged by it.
-// The predictor of each step extrapolates the pseudo-acceleration with the weight that
-// would have served the previous step best (docs/theory.md (T-56)): a_n on smooth
-// motion, none where a shock rings at the element scale.
+// The predictor of each step extrapolates the pseudo-accelerations and multipliers of the
+// last steps as the extrapolation that would have served the previous step best
+// (docs/theory.md (T-56)): up to quadratic on smooth motion, none where a shock rings at
+// the element scale.
 #pragma once
 #include <atomic>
 #include <functional>
@@ -20,6 +21,7 @@
 
 #include "core/system.h"
 #include "solvers/newton.h"
+#include "solvers/step_predictor.h"
 
 namespace slidebeam {
 
@@ -42,6 +44,10 @@ struct IntegratorOptions {
   /// constraints (T-34a), (T-34b). Off only to show what a start that violates them does
   /// (tests).
   bool projectOntoConstraints = true;
+  /// How many of the predictor's extrapolations (T-56, kStepExtrapolation) each step may
+  /// choose from: 4 (default) up to the quadratic; 2 only none or a_n (the predictor before
+  /// session 20, for comparisons).
+  int predictorExtrapolations = kStepExtrapolations;
 };
 
 /// What a projection onto the constraints removed: the largest |C_i| (positions) or
@@ -94,6 +100,7 @@ class TimeIntegrator {
   struct StepBuffers {
     Eigen::ArrayXd p, bv, bq;
     Eigen::VectorXd full;
+    Eigen::VectorXd a, lambda;  // the predictor's guess, then the step's converged a_{n+1}, λ_{n+1}
     CscMatrix J;
   };
   /// One step of size h; throws ConvergenceError when Newton fails, and then leaves s and
@@ -103,9 +110,8 @@ class TimeIntegrator {
   System& sys_;
   IntegratorOptions opt_;
   double am_ = 0, af_ = 0, beta_ = 0.25, gamma_ = 0.5;
-  Eigen::VectorXd acc_;            // pseudo-accelerations a_n of the free coordinates
-  double predictorWeight_ = -1.0;  // c of the predictor (T-56), from the last step
-  State work_;                     // the state being iterated on (kept to avoid allocations)
+  StepPredictor predictor_;  // a_n, λ_n and the past steps (T-56)
+  State work_;               // the state being iterated on (kept to avoid allocations)
   StepBuffers buffers_;
   Eigen::VectorXd guess_;
   NewtonSolver newton_;
