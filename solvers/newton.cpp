@@ -1,5 +1,6 @@
 #include "solvers/newton.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -77,6 +78,30 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
   for (std::size_t k = 0; k < absJ_.values.size(); ++k) absJ_.values[k] = std::abs(J.values[k]);
   rows_ = J.n;
   eqScale_.resize(0);  // formed again from the new matrix
+  findDenseRows(nq);
+}
+
+// (T-57a): the coordinate rows with far more entries than a node's (at least 24, and four
+// times the median), the equations of the free boundaries (T-14), which sum the terms of
+// whole domains. At most 16, those with the most entries.
+void NewtonSolver::findDenseRows(int nq) {
+  constexpr int kMaxDenseRows = 16, kMinEntries = 24;
+  rowCount_.assign(std::min(nq, rows_), 0);
+  const int rows = static_cast<int>(rowCount_.size());
+  for (int k = 0; k < absJ_.colPtr[absJ_.n]; ++k)
+    if (absJ_.rowIdx[k] < rows) ++rowCount_[absJ_.rowIdx[k]];
+  denseRows_.clear();
+  if (rows == 0) return;
+  sortedCount_ = rowCount_;
+  std::nth_element(sortedCount_.begin(), sortedCount_.begin() + rows / 2, sortedCount_.end());
+  const int threshold = std::max(kMinEntries, 4 * sortedCount_[rows / 2]);
+  for (int i = 0; i < rows; ++i)
+    if (rowCount_[i] >= threshold) denseRows_.push_back(i);
+  if (static_cast<int>(denseRows_.size()) > kMaxDenseRows) {
+    std::partial_sort(denseRows_.begin(), denseRows_.begin() + kMaxDenseRows, denseRows_.end(),
+                      [&](int a, int b) { return rowCount_[a] > rowCount_[b]; });
+    denseRows_.resize(kMaxDenseRows);
+  }
 }
 
 bool NewtonSolver::weightsMoved(const Eigen::VectorXd& x) const {
@@ -139,6 +164,16 @@ void NewtonSolver::estimateAmplification(const Eigen::VectorXd& x, int nq) {
     gammaMatrix_ = std::max(gammaMatrix_, a);
     powerIn_.head(nq) = powerOut_.head(nq).array() / (toleratedError(opt_, x.head(nq).array()) * a);
     powerIn_.tail(rows_ - nq).setZero();
+  }
+  // A residual in one dense row alone, the equation of a free boundary (T-14): its own
+  // direction, which the iterated pattern misses where J is far from normal (the moving
+  // beam's mid-span boundary: 158 by the iteration, 1 160 along its row).
+  for (int i : denseRows_) {
+    probe_.setZero(rows_);
+    probe_[i] = eqScale_[i];
+    linear_->solve(probe_.data());
+    const double a = incrementNorm(opt_, probe_, x, nq);
+    if (std::isfinite(a)) gammaMatrix_ = std::max(gammaMatrix_, a);
   }
 }
 

@@ -145,6 +145,8 @@ class NewtonSolver {
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Keeps |J| over the coordinate columns of the iteration matrix for (T-57).
   void equationScales(const CscMatrix& J, int nq);
+  /// The dense coordinate rows of the matrix just factored (free boundaries), for γ_J.
+  void findDenseRows(int nq);
   /// ρ = max_i |r_i| / R_i (T-57), with R formed at x after a new matrix or when the
   /// weights w at x differ by more than 10 % from those R was formed with; +∞ before any
   /// matrix or for a residual in a row of zero scale.
@@ -153,7 +155,8 @@ class NewtonSolver {
   void formScales(const Eigen::VectorXd& x);
   bool weightsMoved(const Eigen::VectorXd& x) const;
   /// γ_J of (T-57): the largest increment per unit scaled residual that the factorized
-  /// matrix gives, estimated at x by power iteration.
+  /// matrix gives, estimated at x by power iteration and by a unit residual in each dense
+  /// row (the free boundaries).
   void estimateAmplification(const Eigen::VectorXd& x, int nq);
   /// 8ε max_i terms_i/R_i: the scaled residual that rounding leaves in rows whose terms
   /// have the magnitudes `terms`.
@@ -179,11 +182,13 @@ class NewtonSolver {
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
-  bool borderNext_ = false;       // renew the border at the next solve (it converged too slowly, T-66)
-  double eta_ = 1.0;              // contraction estimate carried between solves
-  double freshRate_ = 0.0;        // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
-  double gamma_ = 0.0;            // largest ‖Δ‖/ρ seen (T-57), carried between solves
-  double gammaMatrix_ = 0.0;      // γ_J of the current factorization (T-57)
+  bool borderNext_ = false;  // renew the border at the next solve (it converged too slowly, T-66)
+  double eta_ = 1.0;         // contraction estimate carried between solves
+  double freshRate_ = 0.0;   // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
+  double gamma_ = 0.0;       // largest ‖Δ‖/ρ seen (T-57), carried between solves
+  std::vector<int> rowCount_, sortedCount_, denseRows_;  // entries per coordinate row; the dense rows
+  Eigen::VectorXd probe_;                                // a dense row's unit residual, then its increment
+  double gammaMatrix_ = 0.0;                             // γ_J of the current factorization (T-57)
   double rentPaid_ = 0.0;         // work the kept matrix cost beyond one residual and one solve per step (T-67)
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
   int rows_ = -1;                 // rows of that matrix
