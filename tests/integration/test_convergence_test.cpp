@@ -30,8 +30,9 @@ class AcceptedIterates : public ::testing::Test {
                 model.c_str(), c.auditedAccepts, c.auditBeyondTolerance, c.auditMaxDistance);
     ASSERT_GE(c.auditedAccepts, c.steps) << "every step's accepted iterate must be audited";
     EXPECT_EQ(c.auditBeyondTolerance, 0);
-    // Measured over the full runs at the shipped residualSafety = 0.3 (session 14): at most
-    // 0.66 tolerances (the moving beam); at residualSafety = 1 the same runs reach 2.8.
+    // Measured at the shipped residualSafety = 0.3: at most 0.66 tolerances in session 14
+    // (the moving beam to 2 s), 0.294 in session 20 (its whole run); at residualSafety = 1
+    // session 14's runs reached 2.8.
     EXPECT_LE(c.auditMaxDistance, 1.0);
   }
 };
@@ -40,12 +41,16 @@ TEST_F(AcceptedIterates, DynamicSpaghetti) {
   expectWithinOneTolerance("models/paper/sliding_spaghetti.xml", {{"tEnd", "1"}});
 }
 
+// The whole runs: the iterates that the residual test accepted too early, before γ_J took
+// in the free boundary's row alone (session 20: up to 1.5 tolerances, 14 of them), came
+// after 2 s, once the predictor of (T-56) missed by little enough for one solve after a
+// renewed border to pass.
 TEST_F(AcceptedIterates, AxiallyMovingBeamAtRest) {
-  expectWithinOneTolerance("models/paper/axially_moving_beam.xml", {{"v0", "0"}, {"tEnd", "2"}});
+  expectWithinOneTolerance("models/paper/axially_moving_beam.xml", {{"v0", "0"}});
 }
 
 TEST_F(AcceptedIterates, AxiallyMovingBeamTravelling) {
-  expectWithinOneTolerance("models/paper/axially_moving_beam.xml", {{"tEnd", "2"}});
+  expectWithinOneTolerance("models/paper/axially_moving_beam.xml", {});
 }
 
 TEST_F(AcceptedIterates, AxiallyMovingBeamAsConventionalBeam) {
