@@ -1,5 +1,6 @@
 // Whole runs: the dynamic spaghetti (600 elements, static state, then 8000 steps), the
-// axial rod with SBF and GEBT side by side, and the cantilever under sudden gravity. The reported time is the solver
+// axial rod with SBF and GEBT side by side, the cantilever under sudden gravity, and the
+// step predictor's variants side by side. The reported time is the solver
 // time (analysis loops without output); counters give per-step figures. The spaghetti run also checks that its tip at t
 // = 4 s still equals the value computed before the performance work, to within the Newton tolerance.
 #include <benchmark/benchmark.h>
@@ -167,6 +168,37 @@ BENCHMARK(BM_RereferencingEvent)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// The predictor of (T-56) side by side: the pseudo-accelerations held (a_n, the
+// predictor before session 20; predictorExtrapolations = 2) against all its
+// extrapolations (4), on the smooth sliding beam, its GEBT twin, the pendulum (multipliers
+// that ring) and the dynamic spaghetti.
+void BM_Predictor(benchmark::State& st) {
+  struct Case {
+    const char* model;
+    Overrides overrides;
+    const char* name;
+  };
+  static const Case cases[] = {{"models/paper/axially_moving_beam.xml", {{"v0", "0"}}, "moving beam v0 = 0 (SBF)"},
+                               {"models/benchmarks/axially_moving_beam_gebt.xml", {}, "moving beam (GEBT twin)"},
+                               {"models/benchmarks/pendulum.xml", {}, "pendulum"},
+                               {"models/paper/sliding_spaghetti.xml", {}, "dynamic spaghetti"}};
+  const Case& c = cases[st.range(0)];
+  const int extrapolations = static_cast<int>(st.range(1));
+  for (auto _ : st) {
+    Scene sc = load(c.model, c.overrides);
+    for (auto& a : sc.model.analyses())
+      if (auto* d = dynamic_cast<DynamicAnalysis*>(a.get())) d->options().predictorExtrapolations = extrapolations;
+    RunCounters counters;
+    report(st, counters, run(sc, &counters));
+  }
+  st.SetLabel(std::string(c.name) + (extrapolations == 2 ? ", a_n held" : ", extrapolated"));
+}
+BENCHMARK(BM_Predictor)
+    ->ArgsProduct({{0, 1, 2, 3}, {2, 4}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 }  // namespace slidebeam::bench

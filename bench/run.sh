@@ -47,7 +47,8 @@ for b in r["benchmarks"]:
     if b.get("error_occurred"):
         print(f"| {b['name']} | ERROR: {b.get('error_message')} | | | | |")
         continue
-    print(f"| {b['name'].replace('/iterations:1','').replace('/iterations:3','').replace('/manual_time','')} | "
+    label = f" ({b['label']})" if b.get("label") else ""
+    print(f"| {b['name'].replace('/iterations:1','').replace('/iterations:3','').replace('/manual_time','')}{label} | "
           f"{b['real_time']:.1f} ms | {int(b['steps'])} | {b['newton_per_step']:.2f} | {int(b['jacobians'])} | {b['us_per_step']:.1f} |")
 ev = [b for b in r["benchmarks"] if "adapt_ms" in b]
 if ev:
