@@ -145,6 +145,7 @@ void NewtonSolver::formScales(const Eigen::VectorXd& x) {
 // step continues the iteration.
 void NewtonSolver::estimateAmplification(const Eigen::VectorXd& x, int nq) {
   gammaMatrix_ = 0.0;
+  denseGain_.clear();
   if (rows_ != x.size() || nq == 0) return;
   formScales(x);
   int steps = 1;
@@ -165,15 +166,16 @@ void NewtonSolver::estimateAmplification(const Eigen::VectorXd& x, int nq) {
     powerIn_.head(nq) = powerOut_.head(nq).array() / (toleratedError(opt_, x.head(nq).array()) * a);
     powerIn_.tail(rows_ - nq).setZero();
   }
-  // A residual in one dense row alone, the equation of a free boundary (T-14): its own
-  // direction, which the iterated pattern misses where J is far from normal (the moving
-  // beam's mid-span boundary: 158 by the iteration, 1 160 along its row).
+  // g_i: a unit scaled residual in one dense row alone, the equation of a free boundary
+  // (T-14). Its direction is the one the iterated pattern misses where J is far from
+  // normal (the moving beam's mid-span boundary: 158 by the iteration, 1 160 along its
+  // row); the estimate (T-57a) weighs each dense row's residual with its own g_i.
   for (int i : denseRows_) {
     probe_.setZero(rows_);
     probe_[i] = eqScale_[i];
     linear_->solve(probe_.data());
     const double a = incrementNorm(opt_, probe_, x, nq);
-    if (std::isfinite(a)) gammaMatrix_ = std::max(gammaMatrix_, a);
+    denseGain_.push_back(std::isfinite(a) ? a : std::numeric_limits<double>::infinity());
   }
 }
 
@@ -186,6 +188,14 @@ double NewtonSolver::scaledResidual(const Eigen::VectorXd& r, const Eigen::Vecto
   const auto a = r.array().abs();
   if (zeroScale_ && ((a > 0) && !(eqScale_.array() > 0)).any()) return std::numeric_limits<double>::infinity();
   return (a * inverseScale_.array()).maxCoeff<Eigen::PropagateNaN>();
+}
+
+double NewtonSolver::denseResidualError() const {
+  double e = 0.0;
+  if (inverseScale_.size() != r_.size()) return e;
+  for (std::size_t q = 0; q < denseGain_.size(); ++q)
+    e += denseGain_[q] * std::abs(r_[denseRows_[q]]) * inverseScale_[denseRows_[q]];
+  return e;
 }
 
 void NewtonSolver::applyResolved(NonlinearProblem& p, Eigen::VectorXd& x, NewtonRecord& fail) {
@@ -389,9 +399,11 @@ void NewtonSolver::solve(NonlinearProblem& p, Eigen::VectorXd& x) {
       // residualSafety tolerances.
       const double rho = opt_.residualTest ? scaledResidual(r_, x) : 0.0;
       const double gammaTest = std::max(gammaStep, gammaMatrix_);
-      // The error left is J⁻¹r: γρ bounds the kept matrix's J_k⁻¹r, and J⁻¹ = (I − M)⁻¹J_k⁻¹
-      // with the iteration's contraction M adds the factor 1/(1 − θ) = 1 + η.
-      const double estimate = gammaTest * rho * (1.0 + std::min(eta, 1.0));
+      // The error left is J⁻¹r: γρ + Σ g_i ρ_i over the dense rows bounds the kept matrix's
+      // J_k⁻¹r, and J⁻¹ = (I − M)⁻¹J_k⁻¹ with the iteration's contraction M adds the factor
+      // 1/(1 − θ) = 1 + η.
+      const double estimate =
+          std::max(gammaStep * rho, gammaMatrix_ * rho + denseResidualError()) * (1.0 + std::min(eta, 1.0));
       residualTestable = opt_.residualTest && std::isfinite(rho) && gammaTest > 0;
       if (debug && it > 1)
         std::fprintf(stderr, "  residual test: rho %.3e gamma %.3g (step %.3g, matrix %.3g) estimate %.3e\n", rho,

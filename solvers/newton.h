@@ -155,9 +155,11 @@ class NewtonSolver {
   void formScales(const Eigen::VectorXd& x);
   bool weightsMoved(const Eigen::VectorXd& x) const;
   /// γ_J of (T-57): the largest increment per unit scaled residual that the factorized
-  /// matrix gives, estimated at x by power iteration and by a unit residual in each dense
-  /// row (the free boundaries).
+  /// matrix gives, estimated at x by power iteration; and g_i, the increment of a unit
+  /// scaled residual in each dense row alone (the free boundaries).
   void estimateAmplification(const Eigen::VectorXd& x, int nq);
+  /// Σ g_i |r_i|/R_i over the dense rows, for the residual r_ (T-57a).
+  double denseResidualError() const;
   /// 8ε max_i terms_i/R_i: the scaled residual that rounding leaves in rows whose terms
   /// have the magnitudes `terms`.
   double floorOf(const Eigen::VectorXd& terms) const;
@@ -188,6 +190,7 @@ class NewtonSolver {
   double gamma_ = 0.0;       // largest ‖Δ‖/ρ seen (T-57), carried between solves
   std::vector<int> rowCount_, sortedCount_, denseRows_;  // entries per coordinate row; the dense rows
   Eigen::VectorXd probe_;                                // a dense row's unit residual, then its increment
+  std::vector<double> denseGain_;                        // g_i of each dense row (T-57a)
   double gammaMatrix_ = 0.0;                             // γ_J of the current factorization (T-57)
   double rentPaid_ = 0.0;         // work the kept matrix cost beyond one residual and one solve per step (T-67)
   CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
