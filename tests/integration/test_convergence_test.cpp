@@ -31,7 +31,7 @@ class AcceptedIterates : public ::testing::Test {
     ASSERT_GE(c.auditedAccepts, c.steps) << "every step's accepted iterate must be audited";
     EXPECT_EQ(c.auditBeyondTolerance, 0);
     // Measured at the shipped residualSafety = 0.3: at most 0.66 tolerances in session 14
-    // (the moving beam to 2 s), 0.294 in session 20 (its whole run); at residualSafety = 1
+    // (the moving beam to 2 s), 0.249 in session 20 (its whole run); at residualSafety = 1
     // session 14's runs reached 2.8.
     EXPECT_LE(c.auditMaxDistance, 1.0);
   }
