@@ -41,10 +41,10 @@ TEST_F(AcceptedIterates, DynamicSpaghetti) {
   expectWithinOneTolerance("models/paper/sliding_spaghetti.xml", {{"tEnd", "1"}});
 }
 
-// The whole runs: the iterates that the residual test accepted too early, before γ_J took
-// in the free boundary's row alone (session 20: up to 1.5 tolerances, 14 of them), came
-// after 2 s, once the predictor of (T-56) missed by little enough for one solve after a
-// renewed border to pass.
+// The whole runs: the iterates that the residual test accepted too early, before (T-57a)
+// weighed the free boundary's row with its own gain g_i (session 20: up to 1.5
+// tolerances, 14 of them), came after 2 s, once the predictor of (T-56) missed by little
+// enough for one solve after a renewed border to pass.
 TEST_F(AcceptedIterates, AxiallyMovingBeamAtRest) {
   expectWithinOneTolerance("models/paper/axially_moving_beam.xml", {{"v0", "0"}});
 }
