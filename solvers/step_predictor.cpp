@@ -67,7 +67,8 @@ void StepPredictor::accept(Eigen::VectorXd& a, const Eigen::VectorXd& lambda, co
   double bestMiss = 0;
   Eigen::VectorXd& guessed = scratch_;
   guessed.resize(a.size());
-  for (int k = 0; k < max_ && kStepExtrapolation[k].depth <= known_; ++k) {
+  // (No free coordinate: nothing to judge, and the maximum of no entries is undefined.)
+  for (int k = 0; a.size() > 0 && k < max_ && kStepExtrapolation[k].depth <= known_; ++k) {
     combine(kStepExtrapolation[k], history_, guessed);
     const double miss = ((a - guessed).array() / tol).abs().maxCoeff();
     if (k == 0 || miss * (k >= 2 ? kHigherOrderMargin : 1.0) < bestMiss) {

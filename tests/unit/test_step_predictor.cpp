@@ -136,6 +136,20 @@ TEST_F(StepPredictorTest, ForgettingDropsThePastSteps) {
   EXPECT_EQ(p.extrapolation(), 1);
 }
 
+TEST_F(StepPredictorTest, NoFreeCoordinatesAreNotJudged) {
+  StepPredictor p;
+  p.start(Eigen::VectorXd(), scalar(1.0));
+  for (int n = 1; n <= 5; ++n) {
+    Eigen::VectorXd a;
+    p.accept(a, scalar(1.0 + n), Eigen::VectorXd(), o_);
+  }
+  EXPECT_EQ(p.extrapolation(), 0);
+  Eigen::VectorXd a, l;
+  p.guess(a, l);
+  EXPECT_EQ(a.size(), 0);
+  EXPECT_EQ(l[0], 6.0);  // held
+}
+
 TEST_F(StepPredictorTest, TheChoiceCanBeLimited) {
   StepPredictor p(2);  // none or held only
   p.start(scalar(0.0), scalar(0.0));
