@@ -107,3 +107,32 @@ BENCHMARK(BM_SpaghettiWriteFrame)->Unit(benchmark::kMicrosecond)->Iterations(100
 
 }  // namespace
 }  // namespace slidebeam::bench
+
+// The step predictor's own work per step (T-56): the guess and, after the step, judging
+// its four extrapolations, on n free coordinates (the 102 000-element spaghetti has
+// 306 000): one pass over the past accelerations.
+#include "solvers/step_predictor.h"
+
+namespace slidebeam::bench {
+namespace {
+
+void BM_StepPredictor(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  StepPredictor p;
+  Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0), lambda = Eigen::VectorXd::Zero(3), q = a, g, l;
+  p.start(a, lambda);
+  NewtonOptions o;
+  int k = 0;
+  for (auto _ : st) {
+    p.guess(g, l);
+    a = (0.5 + 0.5 * std::sin(0.01 * ++k)) * q;
+    p.accept(a, lambda, q, o);
+    benchmark::DoNotOptimize(g.data());
+  }
+  st.counters["ns_per_coordinate"] = benchmark::Counter(
+      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StepPredictor)->Arg(3000)->Arg(306000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace slidebeam::bench
