@@ -34,6 +34,7 @@ void NewtonSolver::refresh(NonlinearProblem& p, const Eigen::VectorXd& x) {
   if (!analyzed_) {
     linear_->analyze(J);
     analyzed_ = true;
+    findDenseRows(J, p.numCoordinates());  // the pattern is this solver's for its lifetime
   }
   linear_->factorize(J);
   equationScales(J, p.numCoordinates());
@@ -78,28 +79,27 @@ void NewtonSolver::equationScales(const CscMatrix& J, int nq) {
   for (std::size_t k = 0; k < absJ_.values.size(); ++k) absJ_.values[k] = std::abs(J.values[k]);
   rows_ = J.n;
   eqScale_.resize(0);  // formed again from the new matrix
-  findDenseRows(nq);
 }
 
 // (T-57a): the coordinate rows with far more entries than a node's (at least 24, and four
 // times the median), the equations of the free boundaries (T-14), which sum the terms of
 // whole domains. At most 16, those with the most entries.
-void NewtonSolver::findDenseRows(int nq) {
+void NewtonSolver::findDenseRows(const CscMatrix& J, int nq) {
   constexpr int kMaxDenseRows = 16, kMinEntries = 24;
-  rowCount_.assign(std::min(nq, rows_), 0);
-  const int rows = static_cast<int>(rowCount_.size());
-  for (int k = 0; k < absJ_.colPtr[absJ_.n]; ++k)
-    if (absJ_.rowIdx[k] < rows) ++rowCount_[absJ_.rowIdx[k]];
+  const int rows = std::min(nq, J.n);  // coordinate rows, counted over the coordinate columns
+  std::vector<int> count(rows, 0);
+  for (int k = 0; k < J.colPtr[rows]; ++k)
+    if (J.rowIdx[k] < rows) ++count[J.rowIdx[k]];
   denseRows_.clear();
   if (rows == 0) return;
-  sortedCount_ = rowCount_;
-  std::nth_element(sortedCount_.begin(), sortedCount_.begin() + rows / 2, sortedCount_.end());
-  const int threshold = std::max(kMinEntries, 4 * sortedCount_[rows / 2]);
+  std::vector<int> sorted(count);
+  std::nth_element(sorted.begin(), sorted.begin() + rows / 2, sorted.end());
+  const int threshold = std::max(kMinEntries, 4 * sorted[rows / 2]);
   for (int i = 0; i < rows; ++i)
-    if (rowCount_[i] >= threshold) denseRows_.push_back(i);
+    if (count[i] >= threshold) denseRows_.push_back(i);
   if (static_cast<int>(denseRows_.size()) > kMaxDenseRows) {
     std::partial_sort(denseRows_.begin(), denseRows_.begin() + kMaxDenseRows, denseRows_.end(),
-                      [&](int a, int b) { return rowCount_[a] > rowCount_[b]; });
+                      [&](int a, int b) { return count[a] > count[b]; });
     denseRows_.resize(kMaxDenseRows);
   }
 }

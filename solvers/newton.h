@@ -145,8 +145,9 @@ class NewtonSolver {
   void refresh(NonlinearProblem& p, const Eigen::VectorXd& x);
   /// Keeps |J| over the coordinate columns of the iteration matrix for (T-57).
   void equationScales(const CscMatrix& J, int nq);
-  /// The dense coordinate rows of the matrix just factored (free boundaries), for γ_J.
-  void findDenseRows(int nq);
+  /// The dense coordinate rows of J's pattern (free boundaries), for (T-57a); once, with
+  /// the symbolic analysis.
+  void findDenseRows(const CscMatrix& J, int nq);
   /// ρ = max_i |r_i| / R_i (T-57), with R formed at x after a new matrix or when the
   /// weights w at x differ by more than 10 % from those R was formed with; +∞ before any
   /// matrix or for a residual in a row of zero scale.
@@ -184,24 +185,24 @@ class NewtonSolver {
   NewtonOptions opt_;
   std::unique_ptr<LinearSolver> linear_;
   bool analyzed_ = false, haveMatrix_ = false, fresh_ = false, refreshNext_ = false;
-  bool borderNext_ = false;  // renew the border at the next solve (it converged too slowly, T-66)
-  double eta_ = 1.0;         // contraction estimate carried between solves
-  double freshRate_ = 0.0;   // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
-  double gamma_ = 0.0;       // largest ‖Δ‖/ρ seen (T-57), carried between solves
-  std::vector<int> rowCount_, sortedCount_, denseRows_;  // entries per coordinate row; the dense rows
-  Eigen::VectorXd probe_;                                // a dense row's unit residual, then its increment
-  std::vector<double> denseGain_;                        // g_i of each dense row (T-57a)
-  double gammaMatrix_ = 0.0;                             // γ_J of the current factorization (T-57)
-  double rentPaid_ = 0.0;         // work the kept matrix cost beyond one residual and one solve per step (T-67)
-  CscMatrix absJ_;                // |J| of the current factorization, coordinate columns
-  int rows_ = -1;                 // rows of that matrix
-  Eigen::VectorXd eqScale_;       // R of (T-57)
-  Eigen::VectorXd inverseScale_;  // 1/R (R floored at the smallest normal double)
-  Eigen::VectorXd termScale_;     // Σ_j |J_ij||x_j| over the coordinate columns
-  double residualFloor_ = -1.0;   // roundoffFloor of the current scale (< 0: not formed yet)
-  bool zeroScale_ = false;        // some R_i = 0
-  Eigen::VectorXd scaleAt_;       // the coordinates R was formed at
-  Eigen::VectorXd scaleMove_;     // 0.1 w/rtol with the weights w it was formed with: the moves that renew it
+  bool borderNext_ = false;        // renew the border at the next solve (it converged too slowly, T-66)
+  double eta_ = 1.0;               // contraction estimate carried between solves
+  double freshRate_ = 0.0;         // slowest rate of the last fresh matrix that measured one, in its first solve (T-66)
+  double gamma_ = 0.0;             // largest ‖Δ‖/ρ seen (T-57), carried between solves
+  std::vector<int> denseRows_;     // the dense coordinate rows (T-57a)
+  Eigen::VectorXd probe_;          // a dense row's unit residual, then its increment
+  std::vector<double> denseGain_;  // g_i of each dense row (T-57a)
+  double gammaMatrix_ = 0.0;       // γ_J of the current factorization (T-57)
+  double rentPaid_ = 0.0;          // work the kept matrix cost beyond one residual and one solve per step (T-67)
+  CscMatrix absJ_;                 // |J| of the current factorization, coordinate columns
+  int rows_ = -1;                  // rows of that matrix
+  Eigen::VectorXd eqScale_;        // R of (T-57)
+  Eigen::VectorXd inverseScale_;   // 1/R (R floored at the smallest normal double)
+  Eigen::VectorXd termScale_;      // Σ_j |J_ij||x_j| over the coordinate columns
+  double residualFloor_ = -1.0;    // roundoffFloor of the current scale (< 0: not formed yet)
+  bool zeroScale_ = false;         // some R_i = 0
+  Eigen::VectorXd scaleAt_;        // the coordinates R was formed at
+  Eigen::VectorXd scaleMove_;      // 0.1 w/rtol with the weights w it was formed with: the moves that renew it
   NewtonStats stats_;
   Eigen::VectorXd r_, dx_, x0_, lost_, lostResidual_, scale_, rowSums_;
   Eigen::VectorXd xp_, rp_;             // a perturbed iterate and its residual (T-65)

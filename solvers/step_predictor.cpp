@@ -45,16 +45,13 @@ void StepPredictor::forget() {
 
 void StepPredictor::guess(Eigen::VectorXd& a, Eigen::VectorXd& lambda) const {
   const StepExtrapolation& e = kStepExtrapolation[choice_];
-  a.resize(history_[0].size());
-  combine(e, history_, a);
+  combine(e, history_, a);  // (an assignment: resizes a)
   // The multipliers follow the same extrapolation; "none" (a_n pointed the wrong way)
   // holds them.
   if (e.weights[0] < 0)
     lambda = lambdas_[0];
-  else {
-    lambda.resize(lambdas_[0].size());
+  else
     combine(e, lambdas_, lambda);
-  }
 }
 
 void StepPredictor::accept(Eigen::VectorXd& a, const Eigen::VectorXd& lambda, const Eigen::VectorXd& q,
